@@ -1,0 +1,1 @@
+"""Built-in plugins (detectors, robot backends); they register exactly like third-party ones."""
