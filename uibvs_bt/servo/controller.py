@@ -1,0 +1,214 @@
+"""Resolved-rate control law Δr = K·J⁺·(f* − f) (paper eqs. 5–6) with explicit stop rules."""
+from __future__ import annotations
+
+import enum
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .errors import ServoInputError, as_matrix, as_vector, positive
+from .features import Features
+
+
+class Outcome(enum.Enum):
+    """What a servo step concluded. Everything but RUNNING ends the servo."""
+
+    RUNNING = "running"
+    CONVERGED = "converged"            # every group within tolerance for `settle_ticks` ticks
+    STALLED = "stalled"                # error stopped shrinking
+    DIVERGED = "diverged"              # error grew well beyond the best seen
+    LOST = "lost"                      # a feature was missing in some camera for too long
+    BUDGET_EXCEEDED = "budget_exceeded"  # tick budget used up
+
+    @property
+    def finished(self) -> bool:
+        return self is not Outcome.RUNNING
+
+
+def damped_pinv(J, damping: float = 0.0) -> np.ndarray:
+    """Pseudo-inverse with Tikhonov damping λ = `damping`·σ_max: σ/(σ² + λ²) instead of 1/σ.
+
+    Relative damping keeps it unit-free (pixels per count or per degree alike) and bounded for a
+    rank-deficient J, where a plain pseudo-inverse would emit huge steps."""
+    J = as_matrix("J", J)
+    damping = positive("damping", damping, allow_zero=True)
+    U, s, Vt = np.linalg.svd(J, full_matrices=False)
+    if s.size == 0 or s[0] == 0.0:
+        raise ServoInputError("J: the Jacobian is zero; no direction reduces the feature error")
+    sn = s / s[0]                      # normalised singular values, so λ² cannot underflow
+    if damping == 0.0:
+        keep = sn > max(J.shape) * np.finfo(float).eps
+        inv_n = np.where(keep, 1.0 / np.where(keep, sn, 1.0), 0.0)
+    else:
+        inv_n = sn / (sn * sn + damping * damping)
+    with np.errstate(over="ignore", invalid="ignore"):
+        pinv = (Vt.T * (inv_n / s[0])) @ U.T
+    if not np.all(np.isfinite(pinv)):
+        raise ServoInputError(f"J: singular values too small to invert (largest {s[0]:.3g})")
+    return pinv
+
+
+def max_step_from_speed(speed_limits, tick_period_s: float) -> np.ndarray:
+    """Per-axis step limit for one tick: how far each axis may go at its speed limit."""
+    v = as_vector("speed_limits", speed_limits)
+    if np.any(v <= 0):
+        raise ServoInputError(f"speed_limits: every axis needs a speed limit > 0, got {v}")
+    return v * positive("tick_period_s", tick_period_s)
+
+
+@dataclass
+class AdaptiveGain:
+    """Gain that grows as the error shrinks: K(e) = (K0 − K∞)·exp(−s·‖e‖/(K0 − K∞)) + K∞.
+
+    Large errors move cautiously (K∞), small ones converge fast (K0); `slope` is dK/d‖e‖ at 0."""
+
+    at_zero: float = 1.0
+    at_infinity: float = 0.3
+    slope: float = 0.05
+
+    def __post_init__(self) -> None:
+        positive("at_zero", self.at_zero)
+        positive("at_infinity", self.at_infinity)
+        positive("slope", self.slope)
+        if self.at_infinity > self.at_zero:
+            raise ServoInputError("at_infinity: must not exceed at_zero")
+
+    def __call__(self, error_norm: float) -> float:
+        span = self.at_zero - self.at_infinity
+        if span == 0.0:
+            return self.at_zero
+        return span * np.exp(-self.slope * error_norm / span) + self.at_infinity
+
+
+@dataclass
+class ControllerConfig:
+    """Settings of the control law and its stop rules; validated on construction.
+
+    `tolerance` is per feature group (e.g. pixels per camera), a scalar or one per group.
+    `max_step` (robot units per tick, per axis) usually comes from `max_step_from_speed`.
+    """
+
+    max_step: np.ndarray
+    tolerance: float | list = 0.5
+    gain: float = 0.5
+    adaptive_gain: AdaptiveGain | None = None
+    damping: float = 1e-3
+    settle_ticks: int = 3
+    stall_window: int = 30
+    stall_ratio: float = 0.98
+    divergence_ratio: float = 4.0
+    max_ticks: int = 3000
+    lost_ticks: int = 3
+
+    def __post_init__(self) -> None:
+        self.max_step = as_vector("max_step", self.max_step)
+        if np.any(self.max_step <= 0):
+            raise ServoInputError(f"max_step: every axis needs a step limit > 0, got {self.max_step}")
+        tol = np.atleast_1d(np.asarray(self.tolerance, dtype=float))
+        if tol.ndim != 1 or not np.all(np.isfinite(tol)) or np.any(tol <= 0):
+            raise ServoInputError(f"tolerance: expected positive value(s), got {self.tolerance!r}")
+        positive("gain", self.gain)
+        positive("damping", self.damping, allow_zero=True)
+        for name in ("settle_ticks", "stall_window", "max_ticks"):
+            v = getattr(self, name)
+            if not isinstance(v, (int, np.integer)) or v < 1:
+                raise ServoInputError(f"{name}: expected an integer >= 1, got {v!r}")
+        if not isinstance(self.lost_ticks, (int, np.integer)) or self.lost_ticks < 0:
+            raise ServoInputError(f"lost_ticks: expected an integer >= 0, got {self.lost_ticks!r}")
+        if not 0 < self.stall_ratio <= 1:
+            raise ServoInputError(f"stall_ratio: expected 0 < stall_ratio <= 1, got {self.stall_ratio}")
+        if self.divergence_ratio <= 1:
+            raise ServoInputError(f"divergence_ratio: expected > 1, got {self.divergence_ratio}")
+
+
+@dataclass
+class ControlStep:
+    """One controller decision: the outcome, the step to take (zeros unless RUNNING) and errors."""
+
+    outcome: Outcome
+    step: np.ndarray
+    group_errors: np.ndarray
+    error_norm: float
+    gain: float = 0.0
+    clamped: bool = False
+
+
+class ServoController:
+    """Stateful control law: computes Δr and decides when to stop.
+
+    Convergence uses the error averaged over the last `settle_ticks` ticks (per group), so pixel
+    noise neither blocks nor fakes convergence. Stall: the max group error has not dropped below
+    `stall_ratio` × its value `stall_window` ticks ago. Divergence: it exceeds
+    `divergence_ratio` × the best seen (and the tolerance)."""
+
+    def __init__(self, config: ControllerConfig):
+        self.config = config
+        self.reset()
+
+    def reset(self) -> None:
+        c = self.config
+        self.ticks = 0
+        self._recent = deque(maxlen=c.settle_ticks)
+        self._history = deque(maxlen=c.stall_window + 1)
+        self._best = np.inf
+        self._lost_run = 0
+
+    def _tolerance(self, groups: int) -> np.ndarray:
+        tol = np.atleast_1d(np.asarray(self.config.tolerance, dtype=float))
+        if tol.size == 1:
+            return np.full(groups, tol[0])
+        if tol.size != groups:
+            raise ServoInputError(f"tolerance: {tol.size} values given for {groups} feature groups")
+        return tol
+
+    def step(self, features: Features, goal, J) -> ControlStep:
+        """Decide the next move from the current features, the goal f* and the Jacobian."""
+        c = self.config
+        m = c.max_step.shape[0]
+        J = as_matrix("J", J, (features.size, m))
+        goal = as_vector("goal", goal, features.size)
+        zero = np.zeros(m)
+        self.ticks += 1
+        n_groups = len(features.group_sizes)
+        if not features.complete:
+            self._lost_run += 1
+            self._recent.clear()
+            outcome = Outcome.LOST if self._lost_run > c.lost_ticks else self._budget()
+            return ControlStep(outcome, zero, np.full(n_groups, np.nan), np.nan)
+        self._lost_run = 0
+        error = goal - features.values
+        group_err = features.group_errors(goal)
+        worst = float(group_err.max())
+        self._recent.append(error)
+        self._history.append(worst)
+        self._best = min(self._best, worst)
+        tol = self._tolerance(n_groups)
+
+        if len(self._recent) == c.settle_ticks:
+            mean_err = np.mean(self._recent, axis=0)
+            mean_groups = np.array([np.sqrt(mean_err[s] @ mean_err[s])
+                                    for s in features.group_slices()])
+            if np.all(mean_groups <= tol):
+                return ControlStep(Outcome.CONVERGED, zero, group_err, worst)
+        if worst > c.divergence_ratio * self._best and worst > tol.max():
+            return ControlStep(Outcome.DIVERGED, zero, group_err, worst)
+        if len(self._history) > c.stall_window and \
+                self._history[-1] > c.stall_ratio * self._history[0] and np.any(group_err > tol):
+            return ControlStep(Outcome.STALLED, zero, group_err, worst)
+        if self.ticks > c.max_ticks:
+            return ControlStep(Outcome.BUDGET_EXCEEDED, zero, group_err, worst)
+
+        gain = c.adaptive_gain(float(np.sqrt(error @ error))) if c.adaptive_gain else c.gain
+        dr = gain * (damped_pinv(J, c.damping) @ error)
+        # Scale the whole step (not each axis) so its direction is kept.
+        ratio = float(np.max(np.abs(dr) / c.max_step))
+        clamped = ratio > 1.0
+        if clamped:
+            dr = dr / ratio
+        if not np.all(np.isfinite(dr)):
+            raise ServoInputError("J: the control law produced a non-finite step; check the Jacobian")
+        return ControlStep(Outcome.RUNNING, dr, group_err, worst, gain, clamped)
+
+    def _budget(self) -> Outcome:
+        return Outcome.BUDGET_EXCEEDED if self.ticks > self.config.max_ticks else Outcome.RUNNING
