@@ -26,6 +26,24 @@ class Outcome(enum.Enum):
         return self is not Outcome.RUNNING
 
 
+def _damped_inverse_values(s: np.ndarray, damping: float, shape: tuple[int, int]) -> np.ndarray:
+    """1/σ (plain, rank-truncated) or σ/(σ² + λ²) with λ = damping·σ_max, computed on σ/σ_max
+    so that λ² cannot underflow; raises if the result is not finite."""
+    if s.size == 0 or s[0] == 0.0:
+        raise ServoInputError("J: the Jacobian is zero; no direction reduces the feature error")
+    sn = s / s[0]
+    if damping == 0.0:
+        keep = sn > max(shape) * np.finfo(float).eps
+        inv_n = np.where(keep, 1.0 / np.where(keep, sn, 1.0), 0.0)
+    else:
+        inv_n = sn / (sn * sn + damping * damping)
+    with np.errstate(over="ignore", invalid="ignore"):
+        inv = inv_n / s[0]
+    if not np.all(np.isfinite(inv)):
+        raise ServoInputError(f"J: singular values too small to invert (largest {s[0]:.3g})")
+    return inv
+
+
 def damped_pinv(J, damping: float = 0.0) -> np.ndarray:
     """Pseudo-inverse with Tikhonov damping λ = `damping`·σ_max: σ/(σ² + λ²) instead of 1/σ.
 
@@ -34,19 +52,15 @@ def damped_pinv(J, damping: float = 0.0) -> np.ndarray:
     J = as_matrix("J", J)
     damping = positive("damping", damping, allow_zero=True)
     U, s, Vt = np.linalg.svd(J, full_matrices=False)
-    if s.size == 0 or s[0] == 0.0:
-        raise ServoInputError("J: the Jacobian is zero; no direction reduces the feature error")
-    sn = s / s[0]                      # normalised singular values, so λ² cannot underflow
-    if damping == 0.0:
-        keep = sn > max(J.shape) * np.finfo(float).eps
-        inv_n = np.where(keep, 1.0 / np.where(keep, sn, 1.0), 0.0)
-    else:
-        inv_n = sn / (sn * sn + damping * damping)
-    with np.errstate(over="ignore", invalid="ignore"):
-        pinv = (Vt.T * (inv_n / s[0])) @ U.T
-    if not np.all(np.isfinite(pinv)):
-        raise ServoInputError(f"J: singular values too small to invert (largest {s[0]:.3g})")
-    return pinv
+    return (Vt.T * _damped_inverse_values(s, damping, J.shape)) @ U.T
+
+
+def damped_solve(J: np.ndarray, e: np.ndarray, damping: float) -> tuple[np.ndarray, float]:
+    """J⁺·e with the damping of `damped_pinv`, without forming J⁺; also returns cond(J)."""
+    U, s, Vt = np.linalg.svd(J, full_matrices=False)
+    inv = _damped_inverse_values(s, damping, J.shape)
+    cond = float(s[0] / s[-1]) if s[-1] > 0 else np.inf
+    return Vt.T @ (inv * (U.T @ e)), cond
 
 
 def max_step_from_speed(speed_limits, tick_period_s: float) -> np.ndarray:
@@ -132,6 +146,7 @@ class ControlStep:
     error_norm: float
     gain: float = 0.0
     clamped: bool = False
+    condition: float = np.nan          # cond(J) used for this step
 
 
 class ServoController:
@@ -149,7 +164,8 @@ class ServoController:
     def reset(self) -> None:
         c = self.config
         self.ticks = 0
-        self._recent = deque(maxlen=c.settle_ticks)
+        self._recent: deque = deque()
+        self._recent_sum = None
         self._history = deque(maxlen=c.stall_window + 1)
         self._best = np.inf
         self._lost_run = 0
@@ -162,35 +178,45 @@ class ServoController:
             raise ServoInputError(f"tolerance: {tol.size} values given for {groups} feature groups")
         return tol
 
+    def _settled_error(self, error: np.ndarray) -> np.ndarray | None:
+        """Running mean of the error vector over the last `settle_ticks` ticks (None until full)."""
+        n = self.config.settle_ticks
+        self._recent.append(error)
+        self._recent_sum = error.copy() if self._recent_sum is None else self._recent_sum + error
+        if len(self._recent) > n:
+            self._recent_sum -= self._recent.popleft()
+        return self._recent_sum / n if len(self._recent) == n else None
+
     def step(self, features: Features, goal, J) -> ControlStep:
         """Decide the next move from the current features, the goal f* and the Jacobian."""
         c = self.config
         m = c.max_step.shape[0]
-        J = as_matrix("J", J, (features.size, m))
-        goal = as_vector("goal", goal, features.size)
+        k = features.size
+        J = np.asarray(J, dtype=float)
+        if J.shape != (k, m) or not np.all(np.isfinite(J)):
+            as_matrix("J", J, (k, m))                     # raises with the precise reason
+            raise ServoInputError(f"J: expected finite values of shape {(k, m)}")
+        goal = as_vector("goal", goal, k)
         zero = np.zeros(m)
         self.ticks += 1
         n_groups = len(features.group_sizes)
         if not features.complete:
             self._lost_run += 1
             self._recent.clear()
+            self._recent_sum = None
             outcome = Outcome.LOST if self._lost_run > c.lost_ticks else self._budget()
             return ControlStep(outcome, zero, np.full(n_groups, np.nan), np.nan)
         self._lost_run = 0
         error = goal - features.values
-        group_err = features.group_errors(goal)
+        group_err = features.group_norms(error)
         worst = float(group_err.max())
-        self._recent.append(error)
         self._history.append(worst)
         self._best = min(self._best, worst)
         tol = self._tolerance(n_groups)
 
-        if len(self._recent) == c.settle_ticks:
-            mean_err = np.mean(self._recent, axis=0)
-            mean_groups = np.array([np.sqrt(mean_err[s] @ mean_err[s])
-                                    for s in features.group_slices()])
-            if np.all(mean_groups <= tol):
-                return ControlStep(Outcome.CONVERGED, zero, group_err, worst)
+        settled = self._settled_error(error)
+        if settled is not None and np.all(features.group_norms(settled) <= tol):
+            return ControlStep(Outcome.CONVERGED, zero, group_err, worst)
         if worst > c.divergence_ratio * self._best and worst > tol.max():
             return ControlStep(Outcome.DIVERGED, zero, group_err, worst)
         if len(self._history) > c.stall_window and \
@@ -200,15 +226,16 @@ class ServoController:
             return ControlStep(Outcome.BUDGET_EXCEEDED, zero, group_err, worst)
 
         gain = c.adaptive_gain(float(np.sqrt(error @ error))) if c.adaptive_gain else c.gain
-        dr = gain * (damped_pinv(J, c.damping) @ error)
+        dr, cond = damped_solve(J, error, c.damping)
+        dr *= gain
         # Scale the whole step (not each axis) so its direction is kept.
         ratio = float(np.max(np.abs(dr) / c.max_step))
         clamped = ratio > 1.0
         if clamped:
-            dr = dr / ratio
+            dr /= ratio
         if not np.all(np.isfinite(dr)):
             raise ServoInputError("J: the control law produced a non-finite step; check the Jacobian")
-        return ControlStep(Outcome.RUNNING, dr, group_err, worst, gain, clamped)
+        return ControlStep(Outcome.RUNNING, dr, group_err, worst, gain, clamped, cond)
 
     def _budget(self) -> Outcome:
         return Outcome.BUDGET_EXCEEDED if self.ticks > self.config.max_ticks else Outcome.RUNNING

@@ -32,6 +32,8 @@ class Features:
                 f"group_sizes: sizes {self.group_sizes} do not add up to {self.values.shape[0]} values")
         if len(self.group_names) != len(self.group_sizes):
             raise ServoInputError("group_names: need one name per group")
+        # Computed once: the controller asks for per-group errors every tick.
+        object.__setattr__(self, "_starts", np.cumsum((0,) + self.group_sizes[:-1]))
 
     @property
     def size(self) -> int:
@@ -46,10 +48,13 @@ class Features:
         edges = np.cumsum((0,) + self.group_sizes)
         return [slice(int(a), int(b)) for a, b in zip(edges[:-1], edges[1:])]
 
+    def group_norms(self, vector: np.ndarray) -> np.ndarray:
+        """Euclidean norm of `vector` (length k) within each group."""
+        return np.sqrt(np.add.reduceat(vector * vector, self._starts))
+
     def group_errors(self, goal: np.ndarray) -> np.ndarray:
         """Euclidean norm of (goal − f) per group, e.g. pixel error per camera."""
-        err = np.asarray(goal, dtype=float) - self.values
-        return np.array([np.sqrt(err[s] @ err[s]) for s in self.group_slices()])
+        return self.group_norms(np.asarray(goal, dtype=float) - self.values)
 
 
 def _names(names: Sequence[str] | None, n: int) -> tuple[str, ...]:
