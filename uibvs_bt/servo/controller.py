@@ -153,9 +153,10 @@ class ServoController:
     """Stateful control law: computes Δr and decides when to stop.
 
     Convergence uses the error averaged over the last `settle_ticks` ticks (per group), so pixel
-    noise neither blocks nor fakes convergence. Stall: the max group error has not dropped below
-    `stall_ratio` × its value `stall_window` ticks ago. Divergence: it exceeds
-    `divergence_ratio` × the best seen (and the tolerance)."""
+    noise neither blocks nor fakes convergence. Stall: over the last `stall_window` ticks, the
+    mean worst-group error of the newer half is not below `stall_ratio` × that of the older
+    half (halves, not single ticks, so noise does not look like a stall). Divergence: the error
+    exceeds `divergence_ratio` × the best seen (and the tolerance)."""
 
     def __init__(self, config: ControllerConfig):
         self.config = config
@@ -219,8 +220,7 @@ class ServoController:
             return ControlStep(Outcome.CONVERGED, zero, group_err, worst)
         if worst > c.divergence_ratio * self._best and worst > tol.max():
             return ControlStep(Outcome.DIVERGED, zero, group_err, worst)
-        if len(self._history) > c.stall_window and \
-                self._history[-1] > c.stall_ratio * self._history[0] and np.any(group_err > tol):
+        if len(self._history) > c.stall_window and self._stalled() and np.any(group_err > tol):
             return ControlStep(Outcome.STALLED, zero, group_err, worst)
         if self.ticks > c.max_ticks:
             return ControlStep(Outcome.BUDGET_EXCEEDED, zero, group_err, worst)
@@ -236,6 +236,11 @@ class ServoController:
         if not np.all(np.isfinite(dr)):
             raise ServoInputError("J: the control law produced a non-finite step; check the Jacobian")
         return ControlStep(Outcome.RUNNING, dr, group_err, worst, gain, clamped, cond)
+
+    def _stalled(self) -> bool:
+        h = np.fromiter(self._history, float)
+        half = h.size // 2
+        return h[-half:].mean() > self.config.stall_ratio * h[:half].mean()
 
     def _budget(self) -> Outcome:
         return Outcome.BUDGET_EXCEEDED if self.ticks > self.config.max_ticks else Outcome.RUNNING

@@ -87,13 +87,17 @@ class CentralDifferenceProbe:
 class JacobianEstimator(ABC):
     """Keeps J up to date from observed (Δr, Δf) pairs.
 
-    `min_step` skips updates whose ‖Δr‖ is below it: tiny moves carry mostly feature noise and
-    would drag J off. `max_residual` (optional) skips updates whose prediction error
-    ‖Δf − JΔr‖ exceeds it, e.g. a camera bumped between two frames.
+    Moves too small to carry information are skipped: ‖Δr‖ below `min_step` (robot units), or
+    a predicted feature change ‖JΔr‖ below `min_feature_step` (feature units, e.g. a few times
+    the pixel noise) — such moves show mostly detector noise and would drag J off.
+    `max_residual` (optional) skips updates whose prediction error ‖Δf − JΔr‖ exceeds it, e.g.
+    a camera bumped between two frames.
     """
 
-    def __init__(self, min_step: float = 0.0, max_residual: float | None = None):
+    def __init__(self, min_step: float = 0.0, min_feature_step: float = 0.0,
+                 max_residual: float | None = None):
         self.min_step = positive("min_step", min_step, allow_zero=True)
+        self.min_feature_step = positive("min_feature_step", min_feature_step, allow_zero=True)
         self.max_residual = None if max_residual is None else positive("max_residual", max_residual)
         self._J: np.ndarray | None = None
         self.updates_applied = 0
@@ -137,7 +141,11 @@ class JacobianEstimator(ABC):
         if norm_dr == 0.0 or norm_dr < self.min_step:
             self.updates_skipped += 1
             return False
-        residual = df - J @ dr
+        predicted = J @ dr
+        if self.min_feature_step and np.sqrt(predicted @ predicted) < self.min_feature_step:
+            self.updates_skipped += 1
+            return False
+        residual = df - predicted
         if self.max_residual is not None and np.sqrt(residual @ residual) > self.max_residual:
             self.updates_skipped += 1
             return False
