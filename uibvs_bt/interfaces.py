@@ -1,11 +1,17 @@
-"""Protocols that the core expects from robot backends.
+"""Protocols and value types that the core expects from plugins (robots, cameras, detectors).
 
-The core never imports a backend; simulation (`uibvs_sim`) and hardware plugins implement
-these protocols and are found through the registry.
+The core never imports a backend; simulation (`uibvs_sim`) and hardware plugins implement these
+protocols and are found through the registry (`uibvs_bt.registry`).
+
+A plugin *factory* is what an entry point names: a class (or callable) with a pydantic model
+``Params`` describing its parameters and a one-line docstring, called as
+``factory(params, context)`` where ``context`` is the `RigContext` of the rig being built.
 """
 from __future__ import annotations
 
-from typing import Protocol, runtime_checkable
+import time
+from dataclasses import dataclass, field
+from typing import Any, Protocol, Sequence, runtime_checkable
 
 import numpy as np
 
@@ -35,3 +41,115 @@ class Robot(Protocol):
 
     def speed_limits(self) -> np.ndarray:
         """Maximum speed per tool coordinate, in coordinate units per second, shape (m,)."""
+
+
+@runtime_checkable
+class Spinner(Protocol):
+    """Optional robot capability: rotate the tool about its own axis (e.g. to drive a screw)."""
+
+    def spin(self, rate_deg_s: float) -> None: ...
+
+    def spin_angle_deg(self) -> float: ...
+
+
+@dataclass
+class Frame:
+    """One camera frame. Rendered/real cameras fill `image`; projective simulations have no
+    pixels and fill `projections` (name → (u, v), NaN when not visible) instead."""
+
+    camera: str
+    index: int
+    time_s: float
+    image: np.ndarray | None = None
+    projections: dict[str, np.ndarray] = field(default_factory=dict)
+
+
+@runtime_checkable
+class Camera(Protocol):
+    name: str
+
+    def grab(self) -> Frame:
+        """The latest frame (never blocks longer than one frame period)."""
+
+
+@dataclass
+class Detection:
+    """What a detector found in one frame: image points (P, 2) in pixels, or nothing.
+
+    A detector that cannot find its target returns ``found=False`` with a `reason`, never a
+    made-up point. `angle` is the image angle (radians, atan2(dv, du)) for detectors of a
+    direction (e.g. a shaft, or the axis from points[0] to points[1]).
+    """
+
+    found: bool
+    points: np.ndarray | None = None
+    angle: float | None = None
+    confidence: float = 1.0
+    reason: str = ""
+
+    @classmethod
+    def not_found(cls, reason: str) -> "Detection":
+        return cls(False, None, None, 0.0, reason)
+
+
+@runtime_checkable
+class Detector(Protocol):
+    def detect(self, frame: Frame) -> Detection: ...
+
+
+def detect_all(detector: Detector, frames: Sequence[Frame]) -> list[Detection]:
+    """Run a detector on several cameras' frames, batched when the detector supports it."""
+    batch = getattr(detector, "detect_batch", None)
+    if batch is not None:
+        return list(batch(list(frames)))
+    return [detector.detect(f) for f in frames]
+
+
+@runtime_checkable
+class Clock(Protocol):
+    """Paces the tick loop at the camera frame rate. A simulated clock advances the world."""
+
+    period_s: float
+
+    def now(self) -> float: ...
+
+    def wait_next(self) -> None: ...
+
+
+class WallClock:
+    """Real-time clock: `wait_next()` sleeps until the next frame period boundary."""
+
+    def __init__(self, period_s: float):
+        if not period_s > 0:
+            raise ValueError(f"period_s: expected > 0, got {period_s!r}")
+        self.period_s = float(period_s)
+        self._t0 = time.monotonic()
+        self._next = self._t0 + self.period_s
+
+    def now(self) -> float:
+        return time.monotonic() - self._t0
+
+    def wait_next(self) -> None:
+        delay = self._next - time.monotonic()
+        if delay > 0:
+            time.sleep(delay)
+        self._next = max(self._next + self.period_s, time.monotonic())
+
+
+@dataclass
+class RigContext:
+    """Shared state while a rig is being built and run.
+
+    Plugins built earlier can leave objects in `shared` for later ones (a simulated world that
+    provides both the robot and the cameras); a simulation replaces `clock` with its own.
+    `ground_truth` is filled by simulations only, for run records and accuracy checks.
+    """
+
+    seed: int | None = None
+    clock: Any = None
+    shared: dict[str, Any] = field(default_factory=dict)
+
+    def ground_truth(self) -> dict[str, Any] | None:
+        world = self.shared.get("world")
+        fn = getattr(world, "ground_truth", None)
+        return fn() if fn else None

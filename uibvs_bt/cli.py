@@ -1,0 +1,235 @@
+"""`uibvs` command line: run, validate, show, plugins, schema, report.
+
+Exit codes: 0 success, 1 task failed, 2 invalid input, 130 interrupted (robot stopped, records kept).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import yaml
+
+from .registry import KINDS, Registry, default_registry
+from .rig import load_rig
+from .runner import EXIT_FAILED, EXIT_INVALID, EXIT_OK, run_task
+from .tree.build import render_dot, render_text
+from .tree.schema import plugins_markdown, task_schema
+from .tree.source import Diagnostic, InvalidFile
+from .tree.spec import load_task
+
+
+def _parse_sets(items: list[str]) -> tuple[dict, dict]:
+    """--set KEY=VALUE: task parameters, or `rig.<path>` for rig values (VALUE is YAML)."""
+    task, rig = {}, {}
+    for item in items:
+        if "=" not in item:
+            raise InvalidFile([Diagnostic(None, f"--set {item!r}: expected KEY=VALUE")])
+        key, value = item.split("=", 1)
+        parsed = yaml.safe_load(value) if value else ""
+        if key.startswith("rig."):
+            rig[key[4:]] = parsed
+        else:
+            task[key] = parsed
+    return task, rig
+
+
+def _rig_path(args, task_file: Path) -> Path | None:
+    if getattr(args, "rig", None):
+        return Path(args.rig)
+    # the task may name its default rig; read just that key without validating yet
+    try:
+        doc = yaml.safe_load(task_file.read_text()) or {}
+    except (OSError, yaml.YAMLError):
+        return None
+    rig = doc.get("rig") if isinstance(doc, dict) else None
+    return task_file.parent / rig if isinstance(rig, str) else None
+
+
+def _print_diags(diags, stream=sys.stderr) -> None:
+    for d in diags:
+        print(d, file=stream)
+
+
+def _registry_problems(reg: Registry) -> None:
+    for p in reg.problems():
+        print(f"warning: {p}", file=sys.stderr)
+
+
+def cmd_run(args) -> int:
+    reg = default_registry()
+    _registry_problems(reg)
+    task_file = Path(args.task)
+    try:
+        task_sets, rig_sets = _parse_sets(args.set or [])
+        rig_file = _rig_path(args, task_file)
+        if rig_file is None:
+            raise InvalidFile([Diagnostic(None, f"{task_file}: no rig given",
+                                          hint="pass --rig RIG or name one in the task with 'rig:'")])
+        rig = load_rig(rig_file, reg, rig_sets)
+        task = load_task(task_file, reg, rig.roles(), task_sets, args.include_path)
+    except InvalidFile as exc:
+        _print_diags(exc.diagnostics)
+        return EXIT_INVALID
+    try:
+        result = run_task(task, rig, reg, out=args.out, seed=args.seed,
+                          progress=None if args.quiet else sys.stderr, max_ticks=args.max_ticks,
+                          command_line=["uibvs"] + sys.argv[1:])
+    except InvalidFile as exc:
+        _print_diags(exc.diagnostics)
+        return EXIT_INVALID
+    from .record import summarize
+    print(summarize(result.run_dir))
+    print(f"run folder: {result.run_dir}")
+    if result.status != "succeeded":
+        print(f"{result.status}: {result.reason}", file=sys.stderr)
+    return result.exit_code
+
+
+def cmd_validate(args) -> int:
+    reg = default_registry()
+    _registry_problems(reg)
+    report, ok = [], True
+    for name in args.tasks:
+        task_file = Path(name)
+        diags: list[Diagnostic] = []
+        roles = None
+        rig_file = _rig_path(args, task_file)
+        if rig_file is not None:
+            try:
+                roles = load_rig(rig_file, reg).roles()
+            except InvalidFile as exc:
+                diags += exc.diagnostics
+        try:
+            load_task(task_file, reg, roles, include_path=args.include_path)
+        except InvalidFile as exc:
+            diags += exc.diagnostics
+        ok = ok and not diags
+        report.append({"file": str(task_file), "rig": str(rig_file) if rig_file else None,
+                       "valid": not diags, "errors": [d.as_dict() for d in diags]})
+        if not args.json:
+            if diags:
+                _print_diags(diags, sys.stdout)
+            else:
+                print(f"{task_file}: ok" + (f" (rig {rig_file})" if rig_file else " (no rig: roles not checked)"))
+    if args.json:
+        print(json.dumps(report, indent=2))
+    return EXIT_OK if ok else EXIT_INVALID
+
+
+def cmd_show(args) -> int:
+    reg = default_registry()
+    try:
+        task = load_task(Path(args.task), reg, include_path=args.include_path)
+    except InvalidFile as exc:
+        _print_diags(exc.diagnostics)
+        return EXIT_INVALID
+    print(render_dot(task.root) if args.dot else render_text(task.root))
+    return EXIT_OK
+
+
+def cmd_plugins(args) -> int:
+    reg = default_registry()
+    if args.markdown:
+        print(plugins_markdown(reg), end="")
+        return EXIT_OK
+    if args.json:
+        data = {kind: [{"name": i.name, "description": i.description, "source": i.source,
+                        "parameters": i.parameters()} for i in map(reg.plugins[kind].get, reg.names(kind))]
+                for kind in KINDS}
+        data["problems"] = reg.problems()
+        print(json.dumps(data, indent=2))
+        return EXIT_OK
+    for kind in KINDS:
+        print(f"{kind}:")
+        for name in reg.names(kind):
+            info = reg.plugins[kind][name]
+            print(f"  {name:<20} {info.description}")
+            for r in info.parameters():
+                default = "required" if r["required"] else f"default {r['default']!r}"
+                print(f"      {r['name']:<20} {r['type']:<24} {default}")
+    for p in reg.problems():
+        print(f"problem: {p}")
+    return EXIT_OK
+
+
+def cmd_schema(args) -> int:
+    text = json.dumps(task_schema(default_registry()), indent=2)
+    if args.output:
+        Path(args.output).write_text(text + "\n")
+    else:
+        print(text)
+    return EXIT_OK
+
+
+def cmd_report(args) -> int:
+    from .record import summarize
+    from .record.plots import make_plots
+    run_dir = Path(args.run_dir)
+    if not (run_dir / "result.yaml").is_file():
+        print(f"{run_dir}: not a run folder (no result.yaml)", file=sys.stderr)
+        return EXIT_INVALID
+    print(summarize(run_dir))
+    if args.plots:
+        for p in make_plots(run_dir):
+            print(f"plot: {p}")
+    return EXIT_OK
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="uibvs", description=__doc__.splitlines()[0])
+    sub = ap.add_subparsers(dest="command", required=True)
+
+    def include_opt(p):
+        p.add_argument("-I", "--include-path", action="append", type=Path, default=[],
+                       help="extra folder to search for included task files")
+
+    p = sub.add_parser("run", help="run a task on a rig")
+    p.add_argument("task")
+    p.add_argument("--rig", help="rig file (default: the task's 'rig:')")
+    p.add_argument("--set", action="append", metavar="KEY=VALUE",
+                   help="task parameter, or rig.<path>=VALUE for a rig value (YAML value)")
+    p.add_argument("--out", default="runs", help="folder for run folders (default: ./runs)")
+    p.add_argument("--seed", type=int, default=None, help="seed for simulated rigs")
+    p.add_argument("--max-ticks", type=int, default=None, help="stop (robot halted) after N ticks")
+    p.add_argument("--quiet", action="store_true", help="no live progress line")
+    include_opt(p)
+    p.set_defaults(fn=cmd_run)
+
+    p = sub.add_parser("validate", help="check task files (and their rig's roles) without moving")
+    p.add_argument("tasks", nargs="+")
+    p.add_argument("--rig", help="rig file to check roles against (default: each task's 'rig:')")
+    p.add_argument("--json", action="store_true")
+    include_opt(p)
+    p.set_defaults(fn=cmd_validate)
+
+    p = sub.add_parser("show", help="print a task's tree as text or Graphviz dot")
+    p.add_argument("task")
+    p.add_argument("--dot", action="store_true")
+    include_opt(p)
+    p.set_defaults(fn=cmd_show)
+
+    p = sub.add_parser("plugins", help="list registered leaves, robots, cameras, detectors")
+    p.add_argument("--json", action="store_true")
+    p.add_argument("--markdown", action="store_true", help="reference tables (as in the README)")
+    p.set_defaults(fn=cmd_plugins)
+
+    p = sub.add_parser("schema", help="JSON Schema of the task format (from the registry)")
+    p.add_argument("--output", "-o")
+    p.set_defaults(fn=cmd_schema)
+
+    p = sub.add_parser("report", help="summarise a run folder")
+    p.add_argument("run_dir")
+    p.add_argument("--plots", action="store_true", help="(re)make the plots")
+    p.set_defaults(fn=cmd_report)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    return args.fn(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

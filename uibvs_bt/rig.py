@@ -1,0 +1,181 @@
+"""Rig files: which plugins play the roles a task names (robot, cameras, detectors).
+
+A rig file::
+
+    rig: projective_stage                 # name
+    description: ...
+    frame_rate_hz: 30                     # pace of the tick loop (a simulation may bring its clock)
+    robot:     {plugin: projective_stage, params: {noise_px: 0.0}}
+    cameras:   {overhead: {plugin: projective}, side: {plugin: projective}}
+    detectors: {forceps_tip: {plugin: projected_point, params: {points: [tool_tip]}}}
+
+The same task runs on any rig that binds its roles. Plugins are built in file order — robot,
+cameras, detectors — so a simulated world made by the robot plugin can serve the cameras.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ValidationError
+
+from .interfaces import RigContext, WallClock
+from .registry import PluginError, Registry, did_you_mean
+from .tree.context import Rig
+from .tree.source import (Diagnostic, InvalidFile, LDict, Mark, key_mark_of, load_yaml_file,
+                          mark_of, plain)
+
+RIG_KEYS = ("rig", "description", "frame_rate_hz", "robot", "cameras", "detectors")
+SECTION_KIND = {"robot": "robots", "cameras": "cameras", "detectors": "detectors"}
+
+
+@dataclass
+class PluginBinding:
+    role: str
+    kind: str
+    plugin: str
+    params: BaseModel
+    mark: Mark
+
+
+@dataclass
+class RigSpec:
+    name: str
+    file: Path | None
+    frame_rate_hz: float
+    robot: PluginBinding
+    cameras: dict[str, PluginBinding]
+    detectors: dict[str, PluginBinding]
+    data: dict = field(default_factory=dict)        # resolved plain data, for run records
+
+    def roles(self) -> dict[str, set[str]]:
+        return {"cameras": set(self.cameras), "detectors": set(self.detectors)}
+
+
+def set_path(data: dict, dotted: str, value: Any) -> None:
+    """Override `a.b.c` in nested mappings (creating missing levels), for `--set rig.…=…`."""
+    parts = dotted.split(".")
+    cur = data
+    for p in parts[:-1]:
+        if not isinstance(cur.get(p), dict):
+            cur[p] = {}
+        cur = cur[p]
+    cur[parts[-1]] = value
+
+
+def load_rig(path: Path | str, registry: Registry, overrides: dict[str, Any] | None = None) -> RigSpec:
+    """Load and validate a rig file; raises InvalidFile listing every problem."""
+    path = Path(path)
+    doc, diags = load_yaml_file(path)
+    if doc is None:
+        raise InvalidFile(diags)
+    if not isinstance(doc, LDict):
+        raise InvalidFile([Diagnostic(Mark(str(path), 1, 1), "a rig file must be a mapping")])
+    for dotted, value in (overrides or {}).items():
+        set_path(doc, dotted, value)
+    return validate_rig(doc, registry, path, diags)
+
+
+def validate_rig(doc: dict, registry: Registry, path: Path | None, diags=None) -> RigSpec:
+    diags = list(diags or [])
+    fname = str(path) if path else "<rig>"
+    top = getattr(doc, "mark", Mark(fname, 1, 1))
+    for key in doc:
+        if key not in RIG_KEYS:
+            hint = did_you_mean(str(key), RIG_KEYS)
+            diags.append(Diagnostic(key_mark_of(doc, key), f"unknown rig key {key!r}",
+                                    expected=", ".join(RIG_KEYS),
+                                    hint=f"did you mean {hint!r}?" if hint else None))
+    rate = doc.get("frame_rate_hz", 30.0)
+    if not isinstance(rate, (int, float)) or isinstance(rate, bool) or rate <= 0:
+        diags.append(Diagnostic(mark_of(doc, "frame_rate_hz", top), "frame_rate_hz must be a positive number",
+                                found=repr(rate)))
+        rate = 30.0
+
+    def binding(role, kind, body, mark) -> PluginBinding | None:
+        if not isinstance(body, dict) or "plugin" not in body:
+            diags.append(Diagnostic(mark, f"{role}: expected {{plugin: <name>, params: {{...}}}}",
+                                    found=repr(plain(body))))
+            return None
+        for k in body:
+            if k not in ("plugin", "params"):
+                diags.append(Diagnostic(key_mark_of(body, k), f"{role}: unknown key {k!r}",
+                                        expected="plugin, params"))
+        try:
+            info = registry.get(kind, str(body["plugin"]))
+        except PluginError as exc:
+            diags.append(Diagnostic(mark_of(body, "plugin", mark), str(exc)))
+            return None
+        model = info.params_model
+        params_raw = body.get("params") or {}
+        if model is None:
+            diags.append(Diagnostic(mark, f"plugin {info.name!r} declares no Params model"))
+            return None
+        try:
+            params = model.model_validate(plain(params_raw))
+        except ValidationError as exc:
+            fields = list(model.model_fields)
+            for e in exc.errors():
+                top_key = e["loc"][0] if e["loc"] else None
+                where = mark_of(params_raw, top_key, mark_of(body, "params", mark))
+                if e["type"] == "extra_forbidden":
+                    hint = did_you_mean(str(top_key), fields)
+                    diags.append(Diagnostic(key_mark_of(params_raw, top_key),
+                                            f"unknown parameter {top_key!r} for plugin {info.name!r}",
+                                            expected=", ".join(fields),
+                                            hint=f"did you mean {hint!r}?" if hint else None))
+                elif e["type"] == "missing":
+                    diags.append(Diagnostic(mark, f"missing required parameter {top_key!r} for plugin "
+                                                  f"{info.name!r}"))
+                else:
+                    diags.append(Diagnostic(where, f"parameter {'.'.join(map(str, e['loc']))!r} of plugin "
+                                                   f"{info.name!r}: {e['msg']}", found=repr(e.get('input'))))
+            return None
+        return PluginBinding(role, kind, info.name, params, mark)
+
+    robot = None
+    if "robot" not in doc:
+        diags.append(Diagnostic(top, "missing 'robot'", expected="robot: {plugin: <name>, params: {...}}"))
+    else:
+        robot = binding("robot", "robots", doc["robot"], mark_of(doc, "robot", top))
+    sections: dict[str, dict[str, PluginBinding]] = {"cameras": {}, "detectors": {}}
+    for section in ("cameras", "detectors"):
+        body = doc.get(section) or {}
+        if not isinstance(body, dict):
+            diags.append(Diagnostic(mark_of(doc, section, top), f"{section} must be a mapping role → plugin",
+                                    found=type(body).__name__))
+            continue
+        for role, b in body.items():
+            bound = binding(role, section, b, mark_of(body, role, top))
+            if bound is not None:
+                sections[section][role] = bound
+    if "cameras" not in doc:
+        diags.append(Diagnostic(top, "missing 'cameras'", expected="cameras: {<role>: {plugin: ...}}"))
+    if diags:
+        raise InvalidFile(diags)
+    name = doc.get("rig") or (path.stem if path else "rig")
+    return RigSpec(str(name), path, float(rate), robot, sections["cameras"], sections["detectors"],
+                   plain(doc))
+
+
+def build_rig(spec: RigSpec, registry: Registry, seed: int | None = None) -> tuple[Rig, RigContext]:
+    """Instantiate the plugins of a validated rig: robot, then cameras, then detectors."""
+    ctx = RigContext(seed=seed)
+    ctx.shared["frame_rate_hz"] = spec.frame_rate_hz
+
+    def make(b: PluginBinding):
+        ctx.shared["role"] = b.role
+        factory = registry.get(b.kind, b.plugin).factory
+        try:
+            return factory(b.params, ctx)
+        except Exception as exc:
+            raise InvalidFile([Diagnostic(b.mark, f"{b.role}: plugin {b.plugin!r} failed to start: "
+                                                  f"{type(exc).__name__}: {exc}")]) from exc
+
+    robot = make(spec.robot)
+    cameras = {role: make(b) for role, b in spec.cameras.items()}
+    detectors = {role: make(b) for role, b in spec.detectors.items()}
+    ctx.shared.pop("role", None)
+    clock = ctx.clock or WallClock(1.0 / spec.frame_rate_hz)
+    return Rig(spec.name, robot, cameras, detectors, clock, ctx.ground_truth), ctx

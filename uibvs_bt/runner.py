@@ -1,0 +1,177 @@
+"""The tick loop: tick the tree once per camera frame, record everything, stop safely.
+
+The loop never blocks inside a leaf; it paces itself on the rig's clock (a simulated clock
+advances the simulated world instead of sleeping). Ctrl-C (SIGINT) halts the tree — every
+running leaf stops the robot — and the run folder is still written.
+"""
+from __future__ import annotations
+
+import signal
+import sys
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TextIO
+
+import numpy as np
+import py_trees
+from py_trees.common import Status
+
+from . import __version__
+from .record import RunRecorder, new_run_dir
+from .registry import Registry
+from .rig import RigSpec, build_rig
+from .tree.build import build_tree
+from .tree.context import RunContext
+from .tree.spec import TaskSpec
+
+EXIT_OK, EXIT_FAILED, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
+
+
+@dataclass
+class RunResult:
+    status: str                    # succeeded | failed | interrupted | error
+    reason: str
+    run_dir: Path
+    ticks: int
+    sim_time_s: float
+    stored: dict = field(default_factory=dict)
+
+    @property
+    def exit_code(self) -> int:
+        return {"succeeded": EXIT_OK, "interrupted": EXIT_INTERRUPTED}.get(self.status, EXIT_FAILED)
+
+
+class _Interrupt:
+    """SIGINT → a flag the loop checks each tick (the handler itself does nothing unsafe)."""
+
+    def __init__(self) -> None:
+        self.requested = False
+        self._old = None
+
+    def __enter__(self):
+        if threading.current_thread() is threading.main_thread():
+            self._old = signal.signal(signal.SIGINT, self._handle)
+        return self
+
+    def _handle(self, signum, frame) -> None:
+        self.requested = True
+
+    def __exit__(self, *exc) -> None:
+        if self._old is not None:
+            signal.signal(signal.SIGINT, self._old)
+
+
+def _vec(x) -> list[float] | None:
+    return None if x is None else [float(v) for v in np.ravel(x)]
+
+
+class Progress:
+    """One live status line: active leaf, feature error, tick rate."""
+
+    def __init__(self, stream: TextIO | None, every_s: float = 0.25):
+        self.stream, self.every_s = stream, every_s
+        self._last = 0.0
+        self._t0 = time.monotonic()
+
+    def update(self, tick: int, sim_t: float, leaf: str, error_px, error_deg=None) -> None:
+        now = time.monotonic()
+        if self.stream is None or now - self._last < self.every_s:
+            return
+        self._last = now
+        rate = tick / max(now - self._t0, 1e-9)
+        err = (f"{error_px:8.2f} px " if error_px is not None else
+               f"{error_deg:8.3f} deg" if error_deg is not None else "     -      ")
+        self.stream.write(f"\r[tick {tick:6d}  t={sim_t:7.2f} s] {leaf[:38]:<38} error {err}  "
+                          f"{rate:6.0f} ticks/s")
+        self.stream.flush()
+
+    def close(self) -> None:
+        if self.stream is not None and self._last:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | str | None = None,
+             seed: int | None = None, progress: TextIO | None = sys.stderr,
+             max_ticks: int | None = None, command_line: list[str] | None = None,
+             run_dir: Path | None = None, on_tick=None) -> RunResult:
+    """Run a validated task on a rig and write the run folder (under `out`, default ./runs)."""
+    rig, _ = build_rig(rig_spec, registry, seed)
+    robot = rig.robot
+    run_dir = Path(run_dir) if run_dir else new_run_dir(Path(out or "runs"), task.name)
+    recorder = RunRecorder(run_dir, robot.coordinate_names, robot.coordinate_units)
+    recorder.write_inputs(task.as_data(), rig_spec.data,
+                          {"seed": seed, "command_line": command_line or sys.argv,
+                           "uibvs_bt": __version__, "task_file": str(task.file),
+                           "rig_file": str(rig_spec.file) if rig_spec.file else None})
+    truth = rig.ground_truth()
+    if truth:
+        recorder.set_ground_truth(truth)
+    ctx = RunContext(rig, store=lambda label, values, units: recorder.store(label, values, units))
+    root = build_tree(task, registry, ctx)
+    nodes = list(root.iterate())
+    last_status = {id(n): Status.INVALID for n in nodes}
+    bar = Progress(progress)
+    status, reason, tick = "error", "", 0
+    failure_reason = ""
+
+    def record_events(t: float) -> None:
+        nonlocal failure_reason
+        for n in nodes:
+            s = n.status
+            if s != last_status[id(n)]:
+                last_status[id(n)] = s
+                msg = getattr(n, "reason", "") if s == Status.FAILURE else n.feedback_message
+                if s == Status.FAILURE and getattr(n, "reason", ""):
+                    failure_reason = f"{n.name}: {n.reason}"
+                recorder.event(t, n.name, s.value, msg or "")
+
+    try:
+        with _Interrupt() as interrupt:
+            while True:
+                if interrupt.requested:
+                    root.stop(Status.INVALID)           # halted leaves stop the robot
+                    robot.stop()
+                    record_events(rig.clock.now())
+                    status, reason = "interrupted", "interrupted by SIGINT; robot stopped"
+                    break
+                tick += 1
+                ctx.begin_tick(tick)
+                root.tick_once()
+                t = rig.clock.now()
+                tel = ctx.telemetry
+                tip = root.tip()
+                leaf = tip.name if tip is not None else ""
+                recorder.tick(t, tick, leaf, robot.coordinates(), _vec(tel.target), _vec(tel.features),
+                              _vec(tel.goal), tel.error_px, tel.condition, tel.error_deg)
+                record_events(t)
+                bar.update(tick, t, leaf, tel.error_px, tel.error_deg)
+                if on_tick is not None:
+                    on_tick(tick, ctx)
+                if root.status == Status.SUCCESS:
+                    status, reason = "succeeded", ""
+                    break
+                if root.status == Status.FAILURE:
+                    status, reason = "failed", failure_reason or root.feedback_message or "the tree failed"
+                    break
+                if max_ticks is not None and tick >= max_ticks:
+                    root.stop(Status.INVALID)
+                    robot.stop()
+                    status, reason = "failed", f"tick budget of {max_ticks} ticks used up"
+                    break
+                rig.clock.wait_next()
+    except Exception as exc:
+        robot.stop()
+        status, reason = "error", f"{type(exc).__name__}: {exc}"
+        try:
+            root.stop(Status.INVALID)
+        except Exception:
+            pass
+    finally:
+        bar.close()
+        summary = {"ticks": tick, "sim_time_s": float(rig.clock.now())}
+        recorder.finish(status, reason, summary)
+    stored = {k: {"values": v.values, "units": v.units} for k, v in ctx.stored.items()}
+    return RunResult(status, reason, run_dir, tick, float(rig.clock.now()), stored)

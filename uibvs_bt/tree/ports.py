@@ -1,0 +1,80 @@
+"""Parameter annotations that make a leaf's data flow checkable before anything moves.
+
+A leaf's pydantic ``Params`` marks blackboard ports with `In`, `Out` or `InOut` (value written
+``"{key}"`` in the task file) and references to rig roles with `Role`. The validator reads
+these marks to check that every key is written before it is read, that a key keeps one type,
+and that every role exists in the rig.
+"""
+import re
+from dataclasses import dataclass
+from typing import Annotated, Optional
+
+from pydantic import AfterValidator, BaseModel, ConfigDict
+
+KEY_PATTERN = re.compile(r"^\{([A-Za-z_][A-Za-z0-9_.]*)\}$")
+
+
+@dataclass(frozen=True)
+class Port:
+    direction: str      # "in", "out" or "inout"
+    type_name: str      # blackboard value type, e.g. "goal", "jacobian", "coordinates"
+
+
+@dataclass(frozen=True)
+class RoleRef:
+    kind: str           # rig section: "detectors" or "cameras"
+
+
+def _check_key(value):
+    if value is None:
+        return None
+    if not isinstance(value, str) or not KEY_PATTERN.match(value):
+        raise ValueError(f"expected a blackboard key written as '{{name}}', got {value!r}")
+    return value
+
+
+def key_name(value: str) -> str:
+    """'{goal}' → 'goal'."""
+    return KEY_PATTERN.match(value).group(1)
+
+
+def In(type_name: str):
+    return Annotated[str, Port("in", type_name), AfterValidator(_check_key)]
+
+
+def Out(type_name: str):
+    return Annotated[str, Port("out", type_name), AfterValidator(_check_key)]
+
+
+def OptionalIn(type_name: str):
+    return Annotated[Optional[str], Port("in", type_name), AfterValidator(_check_key)]
+
+
+def OptionalOut(type_name: str):
+    return Annotated[Optional[str], Port("out", type_name), AfterValidator(_check_key)]
+
+
+def OptionalInOut(type_name: str):
+    return Annotated[Optional[str], Port("inout", type_name), AfterValidator(_check_key)]
+
+
+def Role(kind: str):
+    return Annotated[str, RoleRef(kind)]
+
+
+def OptionalRoles(kind: str):
+    return Annotated[Optional[list[str]], RoleRef(kind)]
+
+
+class LeafParams(BaseModel):
+    """Base of every leaf's parameters: unknown parameters are errors, not silently ignored."""
+
+    model_config = ConfigDict(extra="forbid")
+
+
+def ports_of(model: type[BaseModel]) -> dict[str, Port]:
+    return {name: m for name, f in model.model_fields.items() for m in f.metadata if isinstance(m, Port)}
+
+
+def roles_of(model: type[BaseModel]) -> dict[str, RoleRef]:
+    return {name: m for name, f in model.model_fields.items() for m in f.metadata if isinstance(m, RoleRef)}

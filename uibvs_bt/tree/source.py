@@ -1,0 +1,153 @@
+"""YAML with positions: every mapping and list remembers where its keys and items were written,
+so errors can point at `file:line:column`. Also the `Diagnostic` type all validation reports use.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+
+@dataclass(frozen=True)
+class Mark:
+    file: str
+    line: int      # 1-based
+    column: int    # 1-based
+
+    def __str__(self) -> str:
+        return f"{self.file}:{self.line}:{self.column}"
+
+
+@dataclass
+class Diagnostic:
+    """One problem in a task or rig file, with what was expected and what was found."""
+
+    mark: Mark | None
+    message: str
+    expected: str | None = None
+    found: str | None = None
+    hint: str | None = None
+
+    def __str__(self) -> str:
+        where = f"{self.mark}: " if self.mark else ""
+        text = f"{where}error: {self.message}"
+        if self.expected is not None:
+            text += f" (expected {self.expected}"
+            text += f", found {self.found})" if self.found is not None else ")"
+        elif self.found is not None:
+            text += f" (found {self.found})"
+        if self.hint:
+            text += f"; {self.hint}"
+        return text
+
+    def as_dict(self) -> dict:
+        d = {"message": self.message, "expected": self.expected, "found": self.found, "hint": self.hint}
+        if self.mark:
+            d.update(file=self.mark.file, line=self.mark.line, column=self.mark.column)
+        return d
+
+
+class InvalidFile(Exception):
+    """Raised with every diagnostic found, so the user can fix them all at once."""
+
+    def __init__(self, diagnostics: list[Diagnostic]):
+        self.diagnostics = list(diagnostics)
+        super().__init__("\n".join(str(d) for d in self.diagnostics))
+
+
+class LDict(dict):
+    """A dict that knows where it, its keys and its values were written."""
+
+    mark: Mark
+    key_marks: dict
+    value_marks: dict
+
+
+class LList(list):
+    mark: Mark
+    item_marks: list
+
+
+def _mark(file: str, m) -> Mark:
+    return Mark(file, m.line + 1, m.column + 1)
+
+
+def _convert(node: yaml.Node, file: str, diags: list[Diagnostic]) -> Any:
+    if isinstance(node, yaml.MappingNode):
+        out = LDict()
+        out.mark, out.key_marks, out.value_marks = _mark(file, node.start_mark), {}, {}
+        for key_node, value_node in node.value:
+            key = _convert(key_node, file, diags)
+            if not isinstance(key, (str, int, float, bool)) or key is None:
+                diags.append(Diagnostic(_mark(file, key_node.start_mark), "mapping keys must be plain scalars",
+                                        found=repr(key)))
+                continue
+            if key in out:
+                diags.append(Diagnostic(_mark(file, key_node.start_mark), f"duplicate key {key!r}",
+                                        hint=f"first written at {out.key_marks[key]}"))
+                continue
+            out[key] = _convert(value_node, file, diags)
+            out.key_marks[key] = _mark(file, key_node.start_mark)
+            out.value_marks[key] = _mark(file, value_node.start_mark)
+        return out
+    if isinstance(node, yaml.SequenceNode):
+        out = LList(_convert(n, file, diags) for n in node.value)
+        out.mark = _mark(file, node.start_mark)
+        out.item_marks = [_mark(file, n.start_mark) for n in node.value]
+        return out
+    # scalars resolve exactly as yaml.safe_load would (int, float, bool, null, str)
+    return _SCALARS.construct_object(node, deep=True)
+
+
+_SCALARS = yaml.constructor.SafeConstructor()
+
+
+def parse_yaml(text: str, file: str) -> tuple[Any, list[Diagnostic]]:
+    """Parse YAML text into LDict/LList/scalars; syntax errors and duplicate keys as diagnostics."""
+    diags: list[Diagnostic] = []
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.MarkedYAMLError as exc:
+        m = exc.problem_mark or exc.context_mark
+        mark = _mark(file, m) if m else Mark(file, 1, 1)
+        return None, [Diagnostic(mark, f"YAML syntax error: {exc.problem or exc}",
+                                 hint=exc.context if exc.context else None)]
+    except yaml.YAMLError as exc:
+        return None, [Diagnostic(Mark(file, 1, 1), f"YAML error: {exc}")]
+    if node is None:
+        return None, [Diagnostic(Mark(file, 1, 1), "the file is empty", expected="a mapping")]
+    return _convert(node, file, diags), diags
+
+
+def load_yaml_file(path: Path) -> tuple[Any, list[Diagnostic]]:
+    try:
+        text = Path(path).read_text()
+    except OSError as exc:
+        return None, [Diagnostic(None, f"cannot read {path}: {exc.strerror or exc}")]
+    return parse_yaml(text, str(path))
+
+
+def plain(value: Any) -> Any:
+    """Strip position information: LDict/LList → dict/list (for writing resolved files)."""
+    if isinstance(value, dict):
+        return {k: plain(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [plain(v) for v in value]
+    return value
+
+
+def mark_of(container: Any, key: Any, default: Mark | None = None) -> Mark | None:
+    """Where `container[key]` was written (value position), falling back to the container."""
+    if isinstance(container, LDict) and key in container.value_marks:
+        return container.value_marks[key]
+    if isinstance(container, LList) and isinstance(key, int) and key < len(container.item_marks):
+        return container.item_marks[key]
+    return getattr(container, "mark", default)
+
+
+def key_mark_of(container: Any, key: Any) -> Mark | None:
+    if isinstance(container, LDict) and key in container.key_marks:
+        return container.key_marks[key]
+    return getattr(container, "mark", None)

@@ -1,0 +1,516 @@
+"""Task files: load, resolve includes and subtrees, validate — every error at once, with position.
+
+A task file::
+
+    task: calibrate                  # name (required)
+    description: ...
+    rig: ../rigs/stage.yaml          # default rig, relative to this file
+    include: [common.yaml]           # files whose `subtrees` become usable here
+    params: {speed: 8000}            # task parameters, used as ${speed}; `--set speed=...` overrides
+    subtrees:
+      servo_to:                      # a named, parameterised subtree
+        params: {detector: null, label: null}     # null = required, else the default
+        tree: {sequence: {children: [...]}}
+    tree:                            # the root node
+      sequence:
+        children:
+          - subtree: {use: servo_to, with: {detector: cone_vertex, label: home}}
+
+A node is a one-key mapping ``{type: {params}}``. Composites take ``children: [...]``,
+decorators ``child: {...}``; every node may have a display ``name``.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal, Optional
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from ..registry import Registry, did_you_mean
+from .ports import ports_of, roles_of, key_name
+from .source import (Diagnostic, InvalidFile, LDict, LList, Mark, key_mark_of, load_yaml_file,
+                     mark_of, plain)
+
+
+# -- composites and decorators -------------------------------------------------------------------
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class SequenceParams(_Strict):
+    """Run children in order; fail as soon as one fails."""
+    memory: bool = Field(True, description="resume at the running child instead of restarting")
+
+
+class SelectorParams(_Strict):
+    """Try children in order until one succeeds (fallback)."""
+    memory: bool = Field(True, description="resume at the running child instead of restarting")
+
+
+class ParallelParams(_Strict):
+    """Tick all children every tick."""
+    policy: Literal["success_on_all", "success_on_one"] = Field(
+        "success_on_all", description="when the parallel succeeds")
+
+
+class RetryParams(_Strict):
+    """Re-run the child after a failure, up to `attempts` times in all."""
+    attempts: int = Field(2, ge=1, description="total attempts")
+
+
+class TimeoutParams(_Strict):
+    """Fail (and halt the child) if it runs longer than `seconds` on the rig's clock."""
+    seconds: float = Field(gt=0, description="time limit")
+
+
+class RepeatParams(_Strict):
+    """Run the child `count` times; fail on its first failure."""
+    count: int = Field(ge=1, description="number of successful runs")
+
+
+class InvertParams(_Strict):
+    """Success ↔ failure."""
+
+
+class ForceSuccessParams(_Strict):
+    """Report success whether the child succeeded or failed."""
+
+
+class ForceFailureParams(_Strict):
+    """Report failure whether the child succeeded or failed."""
+
+
+COMPOSITES: dict[str, type[BaseModel]] = {"sequence": SequenceParams, "selector": SelectorParams,
+                                          "parallel": ParallelParams}
+DECORATORS: dict[str, type[BaseModel]] = {"retry": RetryParams, "timeout": TimeoutParams,
+                                          "repeat": RepeatParams, "invert": InvertParams,
+                                          "force_success": ForceSuccessParams,
+                                          "force_failure": ForceFailureParams}
+TASK_KEYS = ("task", "description", "rig", "include", "params", "subtrees", "tree")
+
+
+@dataclass
+class NodeSpec:
+    """One validated node of the tree."""
+
+    type: str
+    kind: str                      # "leaf", "composite" or "decorator"
+    name: str
+    mark: Mark
+    params: BaseModel | None
+    children: list["NodeSpec"] = field(default_factory=list)
+
+    def walk(self):
+        yield self
+        for c in self.children:
+            yield from c.walk()
+
+    def as_data(self) -> dict:
+        """The node as plain data (for the resolved task written into run records)."""
+        body = {"name": self.name}
+        if self.params is not None:
+            body.update(self.params.model_dump(exclude_defaults=True, mode="json"))
+        if self.kind == "composite":
+            body["children"] = [c.as_data() for c in self.children]
+        elif self.kind == "decorator":
+            body["child"] = self.children[0].as_data()
+        return {self.type: body}
+
+
+@dataclass
+class TaskSpec:
+    name: str
+    file: Path
+    root: NodeSpec
+    description: str = ""
+    rig: Path | None = None
+    params: dict = field(default_factory=dict)
+
+    def as_data(self) -> dict:
+        return {"task": self.name, "description": self.description,
+                "params": self.params, "tree": self.root.as_data()}
+
+
+@dataclass
+class _Subtree:
+    name: str
+    params: dict            # name → default (None = required)
+    tree: Any
+    mark: Mark
+    file: Path
+
+
+# -- loading with includes -------------------------------------------------------------------
+PARAM_REF = re.compile(r"\$\{([A-Za-z_][A-Za-z0-9_]*)\}")
+
+
+def search_path(extra: list[Path] | None = None) -> list[Path]:
+    """Where includes are looked for after the including file's folder: `extra`, then the
+    folders in $UIBVS_TASK_PATH."""
+    import os
+    dirs = list(extra or [])
+    dirs += [Path(p) for p in os.environ.get("UIBVS_TASK_PATH", "").split(os.pathsep) if p]
+    return dirs
+
+
+class TaskLoader:
+    """Loads one task file and validates it against the registry (and a rig's roles, if given)."""
+
+    def __init__(self, registry: Registry, rig_roles: dict[str, set[str]] | None = None,
+                 include_path: list[Path] | None = None):
+        self.registry = registry
+        self.rig_roles = rig_roles
+        self.include_path = search_path(include_path)
+        self.diags: list[Diagnostic] = []
+        self.subtrees: dict[str, _Subtree] = {}
+        self._task_env: dict = {}
+
+    # public --------------------------------------------------------------------------------
+    def load(self, path: Path | str, overrides: dict[str, Any] | None = None) -> TaskSpec:
+        """Return the validated task or raise InvalidFile with every problem found."""
+        path = Path(path)
+        doc = self._read(path)
+        if doc is None:
+            raise InvalidFile(self.diags)
+        self._collect_subtrees(doc, path, [path.resolve()])
+        params = self._task_params(doc, path, overrides or {})
+        self._task_env = params
+        name = doc.get("task")
+        if not isinstance(name, str) or not name:
+            self._err(mark_of(doc, "task") if "task" in doc else doc.mark,
+                      "missing task name" if "task" not in doc else "task name must be a string",
+                      expected="task: <name>", found=None if "task" not in doc else repr(name))
+            name = path.stem
+        root = None
+        if "tree" not in doc:
+            self._err(doc.mark, "missing 'tree'", expected="tree: <root node>")
+        else:
+            root = self._node(self._subst(doc["tree"], params, mark_of(doc, "tree")),
+                              mark_of(doc, "tree"), stack=())
+        if root is not None:
+            self._check_dataflow(root)
+        if self.diags:
+            raise InvalidFile(self.diags)
+        rig = doc.get("rig")
+        return TaskSpec(name, path, root, str(doc.get("description", "") or ""),
+                        (path.parent / rig) if isinstance(rig, str) else None, plain(params))
+
+    # helpers ----------------------------------------------------------------------------------
+    def _err(self, mark, message, expected=None, found=None, hint=None) -> None:
+        self.diags.append(Diagnostic(mark, message, expected, found, hint))
+
+    def _read(self, path: Path) -> LDict | None:
+        doc, diags = load_yaml_file(path)
+        self.diags.extend(diags)
+        if doc is None:
+            return None
+        if not isinstance(doc, LDict):
+            self._err(Mark(str(path), 1, 1), "a task file must be a mapping", expected="task:, tree:, …",
+                      found=type(doc).__name__)
+            return None
+        for key in doc:
+            if key not in TASK_KEYS:
+                hint = did_you_mean(str(key), TASK_KEYS)
+                self._err(key_mark_of(doc, key), f"unknown top-level key {key!r}",
+                          expected=", ".join(TASK_KEYS), hint=f"did you mean {hint!r}?" if hint else None)
+        return doc
+
+    def _resolve_include(self, name: str, base: Path) -> Path | None:
+        for folder in [base.parent, *self.include_path]:
+            cand = folder / name
+            if cand.is_file():
+                return cand
+        return None
+
+    def _collect_subtrees(self, doc: LDict, path: Path, chain: list[Path]) -> None:
+        includes = doc.get("include", [])
+        if isinstance(includes, str):
+            includes = LList([includes])
+            includes.mark, includes.item_marks = mark_of(doc, "include"), [mark_of(doc, "include")]
+        if not isinstance(includes, list):
+            self._err(mark_of(doc, "include"), "include must be a list of file names",
+                      found=type(includes).__name__)
+            includes = []
+        for i, inc in enumerate(includes):
+            mark = mark_of(includes, i)
+            if not isinstance(inc, str):
+                self._err(mark, "include entries must be file names", found=repr(inc))
+                continue
+            target = self._resolve_include(inc, path)
+            if target is None:
+                searched = ", ".join(str(d) for d in [path.parent, *self.include_path])
+                self._err(mark, f"include not found: {inc!r}", hint=f"searched {searched}")
+                continue
+            if target.resolve() in chain:
+                cycle = " → ".join(p.name for p in chain[chain.index(target.resolve()):] + [target])
+                self._err(mark, f"include cycle: {cycle}")
+                continue
+            sub = self._read(target)
+            if sub is not None:
+                self._collect_subtrees(sub, target, chain + [target.resolve()])
+        subtrees = doc.get("subtrees", {})
+        if not isinstance(subtrees, dict):
+            self._err(mark_of(doc, "subtrees"), "subtrees must be a mapping of name → definition",
+                      found=type(subtrees).__name__)
+            return
+        for name, body in subtrees.items():
+            mark = key_mark_of(subtrees, name)
+            if name in self.subtrees:
+                prev = self.subtrees[name]
+                self._err(mark, f"duplicate subtree name {name!r}", hint=f"already defined at {prev.mark}")
+                continue
+            if not isinstance(body, LDict) or "tree" not in body:
+                self._err(mark, f"subtree {name!r} needs a 'tree'", expected="{params: {...}, tree: <node>}")
+                continue
+            extra = [k for k in body if k not in ("params", "tree", "description")]
+            for k in extra:
+                self._err(key_mark_of(body, k), f"unknown key {k!r} in subtree {name!r}",
+                          expected="params, tree, description")
+            params = body.get("params") or {}
+            if isinstance(params, list):
+                params = {p: None for p in params}
+            if not isinstance(params, dict):
+                self._err(mark_of(body, "params"), "subtree params must be a mapping name → default",
+                          found=type(params).__name__)
+                params = {}
+            self.subtrees[name] = _Subtree(name, dict(params), body["tree"], mark, path)
+
+    def _task_params(self, doc: LDict, path: Path, overrides: dict) -> dict:
+        params = doc.get("params") or {}
+        if not isinstance(params, dict):
+            self._err(mark_of(doc, "params"), "params must be a mapping", found=type(params).__name__)
+            params = {}
+        merged = dict(params)
+        for k, v in overrides.items():
+            if k not in params:
+                hint = did_you_mean(k, params)
+                self._err(Mark(str(path), 1, 1), f"--set {k}: the task has no parameter {k!r}",
+                          expected=", ".join(params) or "no parameters",
+                          hint=f"did you mean {hint!r}?" if hint else None)
+                continue
+            merged[k] = v
+        return merged
+
+    def _subst(self, value, env: dict, mark: Mark | None):
+        """Replace ${name} by parameter values, keeping positions (a whole-string reference
+        keeps the parameter's type, e.g. a number or a list)."""
+        if isinstance(value, LDict):
+            out = LDict()
+            out.mark, out.key_marks, out.value_marks = value.mark, value.key_marks, value.value_marks
+            for k, v in value.items():
+                out[k] = self._subst(v, env, mark_of(value, k))
+            return out
+        if isinstance(value, LList):
+            out = LList(self._subst(v, env, mark_of(value, i)) for i, v in enumerate(value))
+            out.mark, out.item_marks = value.mark, value.item_marks
+            return out
+        if isinstance(value, str) and "${" in value:
+            whole = PARAM_REF.fullmatch(value)
+            for ref in PARAM_REF.findall(value):
+                if ref not in env:
+                    hint = did_you_mean(ref, env)
+                    self._err(mark, f"unknown parameter ${{{ref}}}", expected=", ".join(env) or "no parameters",
+                              hint=f"did you mean ${{{hint}}}?" if hint else None)
+                    return value
+            if whole:
+                return env[whole.group(1)]
+            return PARAM_REF.sub(lambda m: str(env[m.group(1)]), value)
+        return value
+
+    # nodes -------------------------------------------------------------------------------------
+    def _node(self, raw, mark: Mark | None, stack: tuple[str, ...]) -> NodeSpec | None:
+        if not isinstance(raw, LDict) or len(raw) != 1:
+            found = f"{len(raw)} keys ({', '.join(map(str, raw))})" if isinstance(raw, dict) else repr(raw)
+            self._err(getattr(raw, "mark", mark), "a node must be a mapping with exactly one key, its type",
+                      expected="{sequence: {...}} or {point_servo: {...}}", found=found)
+            return None
+        (ntype, body), = raw.items()
+        nmark = key_mark_of(raw, ntype)
+        if body is None:
+            body = LDict()
+            body.mark, body.key_marks, body.value_marks = nmark, {}, {}
+        if not isinstance(body, LDict):
+            self._err(mark_of(raw, ntype), f"the parameters of {ntype!r} must be a mapping",
+                      found=repr(body))
+            return None
+        if ntype == "subtree":
+            return self._subtree(body, nmark, stack)
+        if ntype in COMPOSITES or ntype in DECORATORS:
+            return self._control(ntype, body, nmark, stack)
+        leaves = self.registry.plugins["leaves"]
+        if ntype not in leaves:
+            known = list(leaves) + list(COMPOSITES) + list(DECORATORS) + ["subtree"]
+            hint = did_you_mean(str(ntype), known)
+            self._err(nmark, f"unknown node type {ntype!r}",
+                      expected="a leaf, composite, decorator or subtree",
+                      hint=f"did you mean {hint!r}?" if hint else f"known leaves: {', '.join(sorted(leaves))}")
+            return None
+        info = leaves[ntype]
+        name, params = self._params(info.params_model, body, nmark, ntype)
+        if params is not None:
+            self._check_roles(info.params_model, params, body, ntype)
+        return NodeSpec(ntype, "leaf", name or ntype, nmark, params) if params is not None else None
+
+    def _params(self, model: type[BaseModel], body: LDict, nmark: Mark, ntype: str,
+                skip: tuple[str, ...] = ()):
+        data = {k: plain(v) for k, v in body.items() if k not in ("name",) + skip}
+        name = body.get("name")
+        if name is not None and not isinstance(name, str):
+            self._err(mark_of(body, "name"), "name must be a string", found=repr(name))
+        try:
+            return name, model.model_validate(data)
+        except ValidationError as exc:
+            self._pydantic_errors(exc, model, body, nmark, ntype)
+            return name, None
+
+    def _pydantic_errors(self, exc: ValidationError, model, body: LDict, nmark: Mark, what: str) -> None:
+        fields = [f for f in model.model_fields]
+        for e in exc.errors():
+            loc = e["loc"]
+            top = loc[0] if loc else None
+            if e["type"] == "extra_forbidden":
+                hint = did_you_mean(str(top), fields)
+                self._err(key_mark_of(body, top), f"unknown parameter {top!r} for {what}",
+                          expected=", ".join(fields) or "no parameters",
+                          hint=f"did you mean {hint!r}?" if hint else None)
+            elif e["type"] == "missing" and len(loc) == 1:
+                desc = model.model_fields[top].description if top in model.model_fields else ""
+                self._err(nmark, f"missing required parameter {top!r} for {what}",
+                          expected=f"{top}: <{desc or 'value'}>")
+            else:
+                where = ".".join(str(x) for x in loc)
+                mark = mark_of(body, top, nmark)
+                self._err(mark, f"parameter {where!r} of {what}: {e['msg']}",
+                          found=repr(e.get("input")))
+
+    def _check_roles(self, model, params: BaseModel, body: LDict, what: str) -> None:
+        if self.rig_roles is None:
+            return
+        for fname, ref in roles_of(model).items():
+            value = getattr(params, fname)
+            if value is None:
+                continue
+            known = self.rig_roles.get(ref.kind, set())
+            for v in (value if isinstance(value, list) else [value]):
+                if v not in known:
+                    hint = did_you_mean(v, known)
+                    self._err(mark_of(body, fname), f"{what}.{fname}: the rig has no {ref.kind[:-1]} {v!r}",
+                              expected=", ".join(sorted(known)) or f"no {ref.kind}",
+                              hint=f"did you mean {hint!r}?" if hint else None)
+
+    def _control(self, ntype, body: LDict, nmark: Mark, stack) -> NodeSpec | None:
+        is_comp = ntype in COMPOSITES
+        model = COMPOSITES.get(ntype) or DECORATORS[ntype]
+        want, other = ("children", "child") if is_comp else ("child", "children")
+        if other in body:
+            self._err(key_mark_of(body, other), f"{ntype} takes '{want}', not '{other}'",
+                      expected="a list of nodes" if is_comp else "exactly one node")
+        name, params = self._params(model, body, nmark, ntype, skip=("children", "child"))
+        raw_children = body.get(want)
+        children: list[NodeSpec] = []
+        if is_comp:
+            if not isinstance(raw_children, list) or len(raw_children) == 0:
+                n = len(raw_children) if isinstance(raw_children, list) else 0
+                self._err(mark_of(body, want, nmark) if want in body else nmark,
+                          f"wrong child count for {ntype}", expected="at least 1 child",
+                          found=f"{n} children")
+            else:
+                for i, c in enumerate(raw_children):
+                    spec = self._node(c, mark_of(raw_children, i), stack)
+                    if spec is not None:
+                        children.append(spec)
+        else:
+            if raw_children is None:
+                self._err(nmark, f"wrong child count for {ntype}", expected="exactly 1 child",
+                          found="0 children")
+            elif isinstance(raw_children, list):
+                self._err(mark_of(body, want), f"wrong child count for {ntype}", expected="exactly 1 child",
+                          found=f"a list of {len(raw_children)}", hint="wrap several nodes in a sequence")
+            else:
+                spec = self._node(raw_children, mark_of(body, want), stack)
+                if spec is not None:
+                    children.append(spec)
+        if params is None or (is_comp and not children) or (not is_comp and len(children) != 1):
+            return None
+        return NodeSpec(ntype, "composite" if is_comp else "decorator", name or ntype, nmark, params,
+                        children)
+
+    def _subtree(self, body: LDict, nmark: Mark, stack) -> NodeSpec | None:
+        extra = [k for k in body if k not in ("use", "with", "name")]
+        for k in extra:
+            hint = did_you_mean(str(k), ("use", "with", "name"))
+            self._err(key_mark_of(body, k), f"unknown key {k!r} in subtree call", expected="use, with, name",
+                      hint=f"did you mean {hint!r}?" if hint else None)
+        use = body.get("use")
+        if not isinstance(use, str):
+            self._err(nmark, "subtree call needs 'use: <subtree name>'", found=repr(use))
+            return None
+        sub = self.subtrees.get(use)
+        if sub is None:
+            hint = did_you_mean(use, self.subtrees)
+            self._err(mark_of(body, "use"), f"unknown subtree {use!r}",
+                      expected=", ".join(sorted(self.subtrees)) or "no subtrees defined",
+                      hint=f"did you mean {hint!r}?" if hint else None)
+            return None
+        if use in stack:
+            self._err(mark_of(body, "use"), f"subtree recursion: {' → '.join(stack + (use,))}")
+            return None
+        args = body.get("with") or {}
+        if not isinstance(args, dict):
+            self._err(mark_of(body, "with"), "'with' must be a mapping of parameter values",
+                      found=repr(args))
+            return None
+        env = dict(self._task_env)          # task parameters are visible in subtrees too
+        for k, v in args.items():
+            if k not in sub.params:
+                hint = did_you_mean(str(k), sub.params)
+                self._err(key_mark_of(args, k), f"subtree {use!r} has no parameter {k!r}",
+                          expected=", ".join(sub.params) or "no parameters",
+                          hint=f"did you mean {hint!r}?" if hint else None)
+            else:
+                env[k] = v
+        for k, default in sub.params.items():
+            if k not in args:
+                if default is None:
+                    self._err(nmark, f"subtree {use!r} needs parameter {k!r}", expected=f"with: {{{k}: ...}}")
+                else:
+                    env[k] = default
+        node = self._node(self._subst(sub.tree, env, sub.mark), sub.mark, stack + (use,))
+        if node is not None and isinstance(body.get("name"), str):
+            node.name = body["name"]
+        return node
+
+    # data flow -----------------------------------------------------------------------------------
+    def _check_dataflow(self, root: NodeSpec) -> None:
+        """Keys must be written (by an earlier leaf in tick order) before they are read, and keep
+        one type."""
+        written: dict[str, tuple[str, Mark]] = {}
+        for node in root.walk():
+            if node.kind != "leaf":
+                continue
+            model = type(node.params)
+            for fname, port in ports_of(model).items():
+                value = getattr(node.params, fname)
+                if value is None:
+                    continue
+                key = key_name(value)
+                if key in written and written[key][0] != port.type_name:
+                    t, m = written[key]
+                    self._err(node.mark, f"type clash on blackboard key {value}: {node.type}.{fname} "
+                              f"uses it as {port.type_name}", expected=t, found=port.type_name,
+                              hint=f"written as {t} at {m}")
+                    continue
+                if port.direction == "in" and key not in written:
+                    self._err(node.mark, f"blackboard key {value} is read by {node.type}.{fname} but no "
+                              f"earlier leaf writes it",
+                              hint=("written keys so far: " + ", ".join("{%s}" % k for k in written))
+                              if written else "no key has been written before this leaf")
+                elif port.direction in ("out", "inout") and key not in written:
+                    written[key] = (port.type_name, node.mark)
+
+
+def load_task(path, registry: Registry, rig_roles=None, overrides=None, include_path=None) -> TaskSpec:
+    """Load and validate a task file (raises InvalidFile listing every problem)."""
+    return TaskLoader(registry, rig_roles, include_path).load(path, overrides)
