@@ -40,19 +40,23 @@ class _WorldParams(BaseModel):
     image_size: tuple[PositiveInt, PositiveInt] = Field((640, 480), description="camera image [width, height] (px)")
     frame_rate_hz: float | None = Field(None, gt=0.0, description="camera frame rate = simulated tick rate "
                                                                  "(Hz); None uses the rig's frame_rate_hz")
+    realtime_factor: float | None = Field(None, gt=0.0, description="pace the simulation against the wall "
+                                                                     "clock (1.0 = real time); None = as fast "
+                                                                     "as possible")
 
 
 class _WorldRobot:
     """Robot protocol by delegation to the world's robot; other attributes fall through to it."""
 
-    def _install(self, world: ProjectiveWorld, context: RigContext, frame_rate_hz: float | None) -> None:
+    def _install(self, world: ProjectiveWorld, context: RigContext, frame_rate_hz: float | None,
+                 realtime_factor: float | None = None) -> None:
         rate = frame_rate_hz or context.shared.get("frame_rate_hz", 30.0)
         self.world = world
         self._robot = world.robot
         self.coordinate_names = tuple(world.robot.coordinate_names)
         self.coordinate_units = tuple(world.robot.coordinate_units)
         context.shared["world"] = world
-        context.clock = SimClock(world, 1.0 / rate)
+        context.clock = SimClock(world, 1.0 / rate, realtime_factor)
 
     def coordinates(self) -> np.ndarray:
         return self._robot.coordinates()
@@ -91,7 +95,7 @@ class ProjectiveStageRobot(_WorldRobot):
         world = stage_world(seed=_seed(p.seed, context), noise_px=p.noise_px,
                             camera_angle_deg=p.camera_angle_deg, k1=p.k1, speed_counts_s=p.speed_counts_s,
                             accel_counts_s2=p.accel_counts_s2, image_size=tuple(p.image_size))
-        self._install(world, context, p.frame_rate_hz)
+        self._install(world, context, p.frame_rate_hz, p.realtime_factor)
 
 
 class ProjectiveUR10Robot(_WorldRobot):
@@ -111,7 +115,7 @@ class ProjectiveUR10Robot(_WorldRobot):
         arm_kw = {k: getattr(p, k) for k in ("tool_speed_limits", "tool_accel_limits") if getattr(p, k) is not None}
         world = ur10_world(seed=_seed(p.seed, context), noise_px=p.noise_px, camera_angle_deg=p.camera_angle_deg,
                            image_size=tuple(p.image_size), **arm_kw)
-        self._install(world, context, p.frame_rate_hz)
+        self._install(world, context, p.frame_rate_hz, p.realtime_factor)
 
     def spin(self, rate_deg_s: float) -> None:
         self._robot.spin(rate_deg_s)

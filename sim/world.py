@@ -7,6 +7,8 @@ look-ups and accuracy is measured against the world's ground truth.
 """
 from __future__ import annotations
 
+import time
+
 
 import numpy as np
 
@@ -106,20 +108,35 @@ class ProjectiveWorld:
 
 
 class SimClock:
-    """Simulated clock: `wait_next()` advances the world by one period instead of sleeping."""
+    """Simulated clock: `wait_next()` advances the world by one period instead of sleeping.
 
-    def __init__(self, world: ProjectiveWorld, period_s: float):
+    `realtime_factor` (optional) also paces the loop against the wall clock — 1.0 runs the
+    simulation at real speed, e.g. to watch it or to interrupt it by hand."""
+
+    def __init__(self, world: ProjectiveWorld, period_s: float, realtime_factor: float | None = None):
         period = float(period_s)
         if not np.isfinite(period) or period <= 0:
             raise ValueError(f"period_s: expected a finite number > 0, got {period_s!r}")
+        if realtime_factor is not None and not realtime_factor > 0:
+            raise ValueError(f"realtime_factor: expected > 0, got {realtime_factor!r}")
         self.world = world
         self.period_s = period
+        self.realtime_factor = realtime_factor
+        self._wall0: float | None = None
+        self._sim0 = world.time_s
 
     def now(self) -> float:
         return self.world.time_s
 
     def wait_next(self) -> None:
         self.world.advance(self.period_s)
+        if self.realtime_factor:
+            if self._wall0 is None:
+                self._wall0, self._sim0 = time.monotonic(), self.world.time_s
+            due = self._wall0 + (self.world.time_s - self._sim0) / self.realtime_factor
+            delay = due - time.monotonic()
+            if delay > 0:
+                time.sleep(delay)
 
 
 class ProjectiveCamera:

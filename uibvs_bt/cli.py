@@ -47,9 +47,9 @@ def _rig_path(args, task_file: Path) -> Path | None:
     return task_file.parent / rig if isinstance(rig, str) else None
 
 
-def _print_diags(diags, stream=sys.stderr) -> None:
+def _print_diags(diags, stream=None) -> None:
     for d in diags:
-        print(d, file=stream)
+        print(d, file=stream or sys.stderr)
 
 
 def _registry_problems(reg: Registry) -> None:

@@ -117,6 +117,14 @@ def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | 
     status, reason, tick = "error", "", 0
     failure_reason = ""
 
+    def stop_robot(why: str) -> None:
+        """Halt the tree (running leaves stop the robot) and stop the robot ourselves too."""
+        try:
+            root.stop(Status.INVALID)
+        finally:
+            robot.stop()
+            recorder.event(rig.clock.now(), "robot", "STOP", f"stop issued: {why}")
+
     def record_events(t: float) -> None:
         nonlocal failure_reason
         for n in nodes:
@@ -132,8 +140,7 @@ def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | 
         with _Interrupt() as interrupt:
             while True:
                 if interrupt.requested:
-                    root.stop(Status.INVALID)           # halted leaves stop the robot
-                    robot.stop()
+                    stop_robot("interrupted (SIGINT)")
                     record_events(rig.clock.now())
                     status, reason = "interrupted", "interrupted by SIGINT; robot stopped"
                     break
@@ -157,18 +164,16 @@ def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | 
                     status, reason = "failed", failure_reason or root.feedback_message or "the tree failed"
                     break
                 if max_ticks is not None and tick >= max_ticks:
-                    root.stop(Status.INVALID)
-                    robot.stop()
+                    stop_robot(f"tick budget of {max_ticks} used up")
                     status, reason = "failed", f"tick budget of {max_ticks} ticks used up"
                     break
                 rig.clock.wait_next()
     except Exception as exc:
-        robot.stop()
         status, reason = "error", f"{type(exc).__name__}: {exc}"
         try:
-            root.stop(Status.INVALID)
+            stop_robot(f"error: {reason}")
         except Exception:
-            pass
+            robot.stop()
     finally:
         bar.close()
         summary = {"ticks": tick, "sim_time_s": float(rig.clock.now())}
