@@ -28,8 +28,8 @@ from typing import Any, Literal, Optional
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from ..registry import Registry, did_you_mean
-from .ports import ports_of, roles_of, key_name
+from ..registry import Registry, _type_label, did_you_mean
+from .ports import KEY_PATTERN, ports_of, roles_of, key_name
 from .source import (Diagnostic, InvalidFile, LDict, LList, Mark, key_mark_of, load_yaml_file,
                      mark_of, plain)
 
@@ -101,6 +101,8 @@ class NodeSpec:
     mark: Mark
     params: BaseModel | None
     children: list["NodeSpec"] = field(default_factory=list)
+    # where each parameter's value was written (for data-flow diagnostics)
+    marks: dict = field(default_factory=dict, repr=False, compare=False)
 
     def walk(self):
         yield self
@@ -140,6 +142,7 @@ class _Subtree:
     tree: Any
     mark: Mark
     file: Path
+    param_marks: dict = field(default_factory=dict)     # name → where its default was written
 
 
 # -- loading with includes -------------------------------------------------------------------
