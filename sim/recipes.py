@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from uibvs_bt.servo import (BroydenEstimator, ControllerConfig, ServoLoop, max_step_from_speed,
+from uibvs_bt.servo import (BroydenEstimator, ControllerConfig, ServoLoop, make_estimator, max_step_from_speed,
                             orientation_features, point_features)
 
 from .driver import run_servo
@@ -31,7 +31,7 @@ def tip_observer(cameras, tip_fn):
                                   names=names)
 
 
-def stage_point_servo(seed, noise_px):
+def stage_point_servo(seed, noise_px, estimator: str = "broyden"):
     s = stage_setup(seed=seed, noise_px=noise_px)
     stage = s.stage
     stage.max_speed_counts_s = np.full(3, STAGE_SPEED)
@@ -39,7 +39,7 @@ def stage_point_servo(seed, noise_px):
     cfg = ControllerConfig(max_step=max_step_from_speed(stage.speed_limits(), DT),
                            tolerance=0.1 if noise_px == 0 else 0.5, gain=0.5,
                            settle_ticks=3 if noise_px == 0 else 6)
-    loop = ServoLoop(goal, BroydenEstimator(min_feature_step=max(1.0, 5 * noise_px)), cfg,
+    loop = ServoLoop(goal, make_estimator(estimator, min_feature_step=max(1.0, 5 * noise_px)), cfg,
                      probe_steps=400.0, min_feature_change=2.0)
     run = run_servo(stage, loop, tip_observer(s.cameras, stage.tip_world), DT)
     tip, goal_w = stage.tip_world(), s.goal_w

@@ -41,6 +41,16 @@ def test_point_servo_stage_with_0_3px_noise_200_runs():
     assert np.percentile(errors_mm, 95) < 4 * min(r[3] for r in results)
 
 
+@pytest.mark.parametrize("estimator", ["broyden", "lm", "rls"])
+def test_every_estimator_servoes_the_stage(estimator):
+    results = [stage_point_servo(seed, 0.3, estimator) for seed in range(20)]
+    ticks = [r[0].ticks for r in results if r[0].converged]
+    errors_um = [r[2] * 1000 for r in results if r[0].converged]
+    print(f"\n{estimator}: {len(ticks)}/20 converged, {np.mean(ticks):.0f} ticks mean, "
+          f"3D error {np.mean(errors_um):.1f} µm mean")
+    assert len(ticks) >= 19
+
+
 @pytest.mark.parametrize("form", ["signed", "energy"])
 def test_ur10_orientation_then_position_servo(form):
     """Orientation servo, point servo, then a second orientation pass with the tip on the goal:

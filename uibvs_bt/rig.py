@@ -23,6 +23,7 @@ from pydantic import BaseModel, ValidationError
 from .interfaces import RigContext, WallClock
 from .registry import PluginError, Registry, did_you_mean
 from .tree.context import Rig
+from .tree.spec import pydantic_diagnostics
 from .tree.source import (Diagnostic, InvalidFile, LDict, Mark, key_mark_of, load_yaml_file,
                           mark_of, plain)
 
@@ -85,7 +86,7 @@ def validate_rig(doc: dict, registry: Registry, path: Path | None, diags=None) -
         if key not in RIG_KEYS:
             hint = did_you_mean(str(key), RIG_KEYS)
             diags.append(Diagnostic(key_mark_of(doc, key), f"unknown rig key {key!r}",
-                                    expected=", ".join(RIG_KEYS),
+                                    expected=", ".join(RIG_KEYS), found=repr(key),
                                     hint=f"did you mean {hint!r}?" if hint else None))
     rate = doc.get("frame_rate_hz", 30.0)
     if not isinstance(rate, (int, float)) or isinstance(rate, bool) or rate <= 0:
@@ -100,8 +101,10 @@ def validate_rig(doc: dict, registry: Registry, path: Path | None, diags=None) -
             return None
         for k in body:
             if k not in ("plugin", "params"):
+                hint = did_you_mean(str(k), ("plugin", "params"))
                 diags.append(Diagnostic(key_mark_of(body, k), f"{role}: unknown key {k!r}",
-                                        expected="plugin, params"))
+                                        expected="plugin, params", found=repr(k),
+                                        hint=f"did you mean {hint!r}?" if hint else None))
         try:
             info = registry.get(kind, str(body["plugin"]))
         except PluginError as exc:
@@ -115,22 +118,9 @@ def validate_rig(doc: dict, registry: Registry, path: Path | None, diags=None) -
         try:
             params = model.model_validate(plain(params_raw))
         except ValidationError as exc:
-            fields = list(model.model_fields)
-            for e in exc.errors():
-                top_key = e["loc"][0] if e["loc"] else None
-                where = mark_of(params_raw, top_key, mark_of(body, "params", mark))
-                if e["type"] == "extra_forbidden":
-                    hint = did_you_mean(str(top_key), fields)
-                    diags.append(Diagnostic(key_mark_of(params_raw, top_key),
-                                            f"unknown parameter {top_key!r} for plugin {info.name!r}",
-                                            expected=", ".join(fields),
-                                            hint=f"did you mean {hint!r}?" if hint else None))
-                elif e["type"] == "missing":
-                    diags.append(Diagnostic(mark, f"missing required parameter {top_key!r} for plugin "
-                                                  f"{info.name!r}"))
-                else:
-                    diags.append(Diagnostic(where, f"parameter {'.'.join(map(str, e['loc']))!r} of plugin "
-                                                   f"{info.name!r}: {e['msg']}", found=repr(e.get('input'))))
+            found, _ = pydantic_diagnostics(exc, model, params_raw, mark_of(body, "params", mark),
+                                            f"plugin {info.name!r}")
+            diags.extend(found)
             return None
         return PluginBinding(role, kind, info.name, params, mark)
 

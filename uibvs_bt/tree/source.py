@@ -98,7 +98,15 @@ def _convert(node: yaml.Node, file: str, diags: list[Diagnostic]) -> Any:
         out.item_marks = [_mark(file, n.start_mark) for n in node.value]
         return out
     # scalars resolve exactly as yaml.safe_load would (int, float, bool, null, str)
-    return _SCALARS.construct_object(node, deep=True)
+    try:
+        return _SCALARS.construct_object(node, deep=True)
+    except Exception as exc:      # e.g. `!!int abc` (ValueError) or an unknown `!tag`
+        problem = getattr(exc, "problem", None) or f"{type(exc).__name__}: {exc}"
+        diags.append(Diagnostic(_mark(file, node.start_mark), f"invalid YAML value: {problem}",
+                                expected="a plain value (string, number, true/false, null)",
+                                found=f"{node.tag} {node.value!r}" if isinstance(node, yaml.ScalarNode)
+                                else node.tag))
+        return None
 
 
 _SCALARS = yaml.constructor.SafeConstructor()
@@ -112,8 +120,10 @@ def parse_yaml(text: str, file: str) -> tuple[Any, list[Diagnostic]]:
     except yaml.MarkedYAMLError as exc:
         m = exc.problem_mark or exc.context_mark
         mark = _mark(file, m) if m else Mark(file, 1, 1)
-        return None, [Diagnostic(mark, f"YAML syntax error: {exc.problem or exc}",
-                                 hint=exc.context if exc.context else None)]
+        hint = exc.context or None
+        if hint and exc.context_mark is not None and _mark(file, exc.context_mark) != mark:
+            hint += f" started at {_mark(file, exc.context_mark)}"
+        return None, [Diagnostic(mark, f"YAML syntax error: {exc.problem or exc}", hint=hint)]
     except yaml.YAMLError as exc:
         return None, [Diagnostic(Mark(file, 1, 1), f"YAML error: {exc}")]
     if node is None:

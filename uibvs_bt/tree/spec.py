@@ -145,6 +145,62 @@ class _Subtree:
     param_marks: dict = field(default_factory=dict)     # name → where its default was written
 
 
+# -- parameter errors ------------------------------------------------------------------------
+def _locate(body: Any, loc: tuple) -> tuple[tuple, Mark | None]:
+    """The part of `loc` that exists in the written data and where its value was written
+    (pydantic adds union members such as 'float' to `loc`; those are not in the file)."""
+    path, mark, cur = [], None, body
+    for part in loc:
+        if isinstance(cur, dict) and part in cur:
+            mark, cur = mark_of(cur, part, mark), cur[part]
+        elif isinstance(cur, list) and isinstance(part, int) and 0 <= part < len(cur):
+            mark, cur = mark_of(cur, part, mark), cur[part]
+        else:
+            break
+        path.append(part)
+    return tuple(path), mark
+
+
+def pydantic_diagnostics(exc: ValidationError, model: type[BaseModel], body: Any, node_mark: Mark | None,
+                         what: str) -> tuple[list[Diagnostic], set[str]]:
+    """One diagnostic per wrong parameter (unknown, missing, wrong type or value), each with what
+    was expected and what was found; also the names of the top-level fields in error."""
+    fields = list(model.model_fields)
+    diags: list[Diagnostic] = []
+    bad: set[str] = set()
+    grouped: dict[tuple, list[dict]] = {}
+    for e in exc.errors():
+        loc = tuple(e["loc"])
+        top = loc[0] if loc else None
+        if top is not None:
+            bad.add(str(top))
+        if e["type"] == "extra_forbidden":
+            hint = did_you_mean(str(top), fields)
+            diags.append(Diagnostic(key_mark_of(body, top) or node_mark, f"unknown parameter {top!r} for {what}",
+                                    expected=", ".join(fields) or "no parameters", found=repr(top),
+                                    hint=f"did you mean {hint!r}?" if hint else None))
+        elif e["type"] == "missing" and len(loc) == 1:
+            f = model.model_fields.get(top)
+            desc = f.description if f is not None else ""
+            diags.append(Diagnostic(node_mark, f"missing required parameter {top!r} for {what}",
+                                    expected=f"{top}: <{desc or 'value'}>", found="nothing"))
+        else:
+            grouped.setdefault(_locate(body, loc)[0] or loc[:1], []).append(e)
+    for path, errs in grouped.items():
+        top = path[0] if path else None
+        mark = _locate(body, path)[1] or mark_of(body, top, node_mark)
+        msgs = list(dict.fromkeys(e["msg"] for e in errs))
+        f = model.model_fields.get(top) if isinstance(top, str) else None
+        if len(msgs) == 1 and msgs[0].startswith("Input should be "):
+            expected = msgs[0][len("Input should be "):]
+        else:
+            expected = _type_label(f) if f is not None else None
+        where = ".".join(str(x) for x in path) or "(all)"
+        diags.append(Diagnostic(mark, f"parameter {where!r} of {what}: {'; '.join(msgs)}",
+                                expected=expected, found=repr(errs[0].get("input"))))
+    return diags, bad
+
+
 # -- loading with includes -------------------------------------------------------------------
 PARAM_REF = re.compile(r"\$\{([A-Za-z_][A-Za-z0-9_]*)\}")
 
@@ -169,6 +225,8 @@ class TaskLoader:
         self.diags: list[Diagnostic] = []
         self.subtrees: dict[str, _Subtree] = {}
         self._task_env: dict = {}
+        self._task_marks: dict = {}     # task parameter → where its value was written
+        self._loaded: set[Path] = set()  # files whose subtrees are collected (diamond includes)
 
     # public --------------------------------------------------------------------------------
     def load(self, path: Path | str, overrides: dict[str, Any] | None = None) -> TaskSpec:
@@ -177,9 +235,14 @@ class TaskLoader:
         doc = self._read(path)
         if doc is None:
             raise InvalidFile(self.diags)
+        self._loaded.add(path.resolve())
         self._collect_subtrees(doc, path, [path.resolve()])
         params = self._task_params(doc, path, overrides or {})
         self._task_env = params
+        raw_params = doc.get("params")
+        self._task_marks = {k: mark_of(raw_params, k) for k in params
+                            if isinstance(raw_params, LDict) and k in raw_params.value_marks
+                            and k not in (overrides or {})}
         name = doc.get("task")
         if not isinstance(name, str) or not name:
             self._err(mark_of(doc, "task") if "task" in doc else doc.mark,
@@ -190,12 +253,12 @@ class TaskLoader:
         if "tree" not in doc:
             self._err(doc.mark, "missing 'tree'", expected="tree: <root node>")
         else:
-            root = self._node(self._subst(doc["tree"], params, mark_of(doc, "tree")),
+            root = self._node(self._subst(doc["tree"], params, mark_of(doc, "tree"), self._task_marks),
                               mark_of(doc, "tree"), stack=())
         if root is not None:
             self._check_dataflow(root)
         if self.diags:
-            raise InvalidFile(self.diags)
+            raise InvalidFile(self._unique(self.diags))
         rig = doc.get("rig")
         return TaskSpec(name, path, root, str(doc.get("description", "") or ""),
                         (path.parent / rig) if isinstance(rig, str) else None, plain(params))
@@ -203,6 +266,17 @@ class TaskLoader:
     # helpers ----------------------------------------------------------------------------------
     def _err(self, mark, message, expected=None, found=None, hint=None) -> None:
         self.diags.append(Diagnostic(mark, message, expected, found, hint))
+
+    @staticmethod
+    def _unique(diags: list[Diagnostic]) -> list[Diagnostic]:
+        """Drop repeats (a subtree used several times reports a problem in its body once)."""
+        seen, out = set(), []
+        for d in diags:
+            k = (d.mark, d.message, d.expected, d.found, d.hint)
+            if k not in seen:
+                seen.add(k)
+                out.append(d)
+        return out
 
     def _read(self, path: Path) -> LDict | None:
         doc, diags = load_yaml_file(path)
@@ -217,7 +291,7 @@ class TaskLoader:
             if key not in TASK_KEYS:
                 hint = did_you_mean(str(key), TASK_KEYS)
                 self._err(key_mark_of(doc, key), f"unknown top-level key {key!r}",
-                          expected=", ".join(TASK_KEYS), hint=f"did you mean {hint!r}?" if hint else None)
+                          expected=", ".join(TASK_KEYS), found=repr(key), hint=f"did you mean {hint!r}?" if hint else None)
         return doc
 
     def _resolve_include(self, name: str, base: Path) -> Path | None:
@@ -228,7 +302,7 @@ class TaskLoader:
         return None
 
     def _collect_subtrees(self, doc: LDict, path: Path, chain: list[Path]) -> None:
-        includes = doc.get("include", [])
+        includes = doc.get("include") or []
         if isinstance(includes, str):
             includes = LList([includes])
             includes.mark, includes.item_marks = mark_of(doc, "include"), [mark_of(doc, "include")]
@@ -244,16 +318,20 @@ class TaskLoader:
             target = self._resolve_include(inc, path)
             if target is None:
                 searched = ", ".join(str(d) for d in [path.parent, *self.include_path])
-                self._err(mark, f"include not found: {inc!r}", hint=f"searched {searched}")
+                self._err(mark, f"include not found: {inc!r}", expected="an existing task file",
+                          found=repr(inc), hint=f"searched {searched}")
                 continue
             if target.resolve() in chain:
                 cycle = " → ".join(p.name for p in chain[chain.index(target.resolve()):] + [target])
                 self._err(mark, f"include cycle: {cycle}")
                 continue
+            if target.resolve() in self._loaded:      # already included through another file
+                continue
+            self._loaded.add(target.resolve())
             sub = self._read(target)
             if sub is not None:
                 self._collect_subtrees(sub, target, chain + [target.resolve()])
-        subtrees = doc.get("subtrees", {})
+        subtrees = doc.get("subtrees") or {}
         if not isinstance(subtrees, dict):
             self._err(mark_of(doc, "subtrees"), "subtrees must be a mapping of name → definition",
                       found=type(subtrees).__name__)
@@ -278,7 +356,8 @@ class TaskLoader:
                 self._err(mark_of(body, "params"), "subtree params must be a mapping name → default",
                           found=type(params).__name__)
                 params = {}
-            self.subtrees[name] = _Subtree(name, dict(params), body["tree"], mark, path)
+            pmarks = {k: mark_of(params, k) for k in params} if isinstance(params, LDict) else {}
+            self.subtrees[name] = _Subtree(name, dict(params), body["tree"], mark, path, pmarks)
 
     def _task_params(self, doc: LDict, path: Path, overrides: dict) -> dict:
         params = doc.get("params") or {}
@@ -289,40 +368,57 @@ class TaskLoader:
         for k, v in overrides.items():
             if k not in params:
                 hint = did_you_mean(k, params)
-                self._err(Mark(str(path), 1, 1), f"--set {k}: the task has no parameter {k!r}",
-                          expected=", ".join(params) or "no parameters",
+                where = key_mark_of(doc, "params") if "params" in doc else Mark(str(path), 1, 1)
+                self._err(where, f"--set {k}: the task has no parameter {k!r}",
+                          expected=", ".join(params) or "no parameters", found=repr(k),
                           hint=f"did you mean {hint!r}?" if hint else None)
                 continue
             merged[k] = v
         return merged
 
-    def _subst(self, value, env: dict, mark: Mark | None):
+    def _subst(self, value, env: dict, mark: Mark | None, marks: dict | None = None):
         """Replace ${name} by parameter values, keeping positions (a whole-string reference
-        keeps the parameter's type, e.g. a number or a list)."""
+        keeps the parameter's type, e.g. a number or a list). A value that is one whole
+        reference takes the position where the parameter's value was written (`marks`), so
+        an error in it points at e.g. the subtree call's `with:` rather than the template."""
+        marks = marks or {}
+
+        def source(v, default):
+            m = PARAM_REF.fullmatch(v) if isinstance(v, str) else None
+            return marks.get(m.group(1), default) if m and m.group(1) in env else default
+
         if isinstance(value, LDict):
             out = LDict()
-            out.mark, out.key_marks, out.value_marks = value.mark, value.key_marks, value.value_marks
+            out.mark, out.key_marks = value.mark, value.key_marks
+            out.value_marks = dict(value.value_marks)
             for k, v in value.items():
-                out[k] = self._subst(v, env, mark_of(value, k))
+                out[k] = self._subst(v, env, mark_of(value, k), marks)
+                if k in out.value_marks:
+                    out.value_marks[k] = source(v, out.value_marks[k])
             return out
         if isinstance(value, LList):
-            out = LList(self._subst(v, env, mark_of(value, i)) for i, v in enumerate(value))
-            out.mark, out.item_marks = value.mark, value.item_marks
+            out = LList(self._subst(v, env, mark_of(value, i), marks) for i, v in enumerate(value))
+            out.mark = value.mark
+            out.item_marks = [source(v, m) for v, m in zip(value, value.item_marks)]
             return out
         if isinstance(value, str) and "${" in value:
             whole = PARAM_REF.fullmatch(value)
-            for ref in PARAM_REF.findall(value):
-                if ref not in env:
-                    hint = did_you_mean(ref, env)
-                    self._err(mark, f"unknown parameter ${{{ref}}}", expected=", ".join(env) or "no parameters",
-                              hint=f"did you mean ${{{hint}}}?" if hint else None)
-                    return value
+            unknown = [ref for ref in dict.fromkeys(PARAM_REF.findall(value)) if ref not in env]
+            for ref in unknown:
+                hint = did_you_mean(ref, env)
+                self._err(mark, f"unknown parameter ${{{ref}}}", expected=", ".join(env) or "no parameters",
+                          found=f"${{{ref}}}", hint=f"did you mean ${{{hint}}}?" if hint else None)
+            if unknown:
+                return value
             if whole:
                 return env[whole.group(1)]
             return PARAM_REF.sub(lambda m: str(env[m.group(1)]), value)
         return value
 
     # nodes -------------------------------------------------------------------------------------
+    # After an error a node is still returned when possible (with unvalidated, partial params),
+    # so its children, rig roles and blackboard keys are checked too; such a tree never leaves
+    # `load`, which raises when any diagnostic was reported.
     def _node(self, raw, mark: Mark | None, stack: tuple[str, ...]) -> NodeSpec | None:
         if not isinstance(raw, LDict) or len(raw) != 1:
             found = f"{len(raw)} keys ({', '.join(map(str, raw))})" if isinstance(raw, dict) else repr(raw)
@@ -336,7 +432,7 @@ class TaskLoader:
             body.mark, body.key_marks, body.value_marks = nmark, {}, {}
         if not isinstance(body, LDict):
             self._err(mark_of(raw, ntype), f"the parameters of {ntype!r} must be a mapping",
-                      found=repr(body))
+                      expected="a mapping", found=repr(plain(body)))
             return None
         if ntype == "subtree":
             return self._subtree(body, nmark, stack)
@@ -347,96 +443,101 @@ class TaskLoader:
             known = list(leaves) + list(COMPOSITES) + list(DECORATORS) + ["subtree"]
             hint = did_you_mean(str(ntype), known)
             self._err(nmark, f"unknown node type {ntype!r}",
-                      expected="a leaf, composite, decorator or subtree",
+                      expected="a leaf, composite, decorator or subtree", found=repr(ntype),
                       hint=f"did you mean {hint!r}?" if hint else f"known leaves: {', '.join(sorted(leaves))}")
             return None
-        info = leaves[ntype]
-        name, params = self._params(info.params_model, body, nmark, ntype)
-        if params is not None:
-            self._check_roles(info.params_model, params, body, ntype)
-        return NodeSpec(ntype, "leaf", name or ntype, nmark, params) if params is not None else None
+        model = leaves[ntype].params_model
+        name, params = self._params(model, body, nmark, ntype)
+        self._check_roles(model, params, body, ntype)
+        return NodeSpec(ntype, "leaf", name or ntype, nmark, params, marks=dict(body.value_marks))
 
     def _params(self, model: type[BaseModel], body: LDict, nmark: Mark, ntype: str,
                 skip: tuple[str, ...] = ()):
+        """(name, params); on errors the params are built unvalidated from the fields that are
+        fine, for the checks that follow."""
         data = {k: plain(v) for k, v in body.items() if k not in ("name",) + skip}
         name = body.get("name")
         if name is not None and not isinstance(name, str):
-            self._err(mark_of(body, "name"), "name must be a string", found=repr(name))
+            self._err(mark_of(body, "name"), "name must be a string", expected="a string", found=repr(name))
+            name = None
         try:
             return name, model.model_validate(data)
         except ValidationError as exc:
-            self._pydantic_errors(exc, model, body, nmark, ntype)
-            return name, None
-
-    def _pydantic_errors(self, exc: ValidationError, model, body: LDict, nmark: Mark, what: str) -> None:
-        fields = [f for f in model.model_fields]
-        for e in exc.errors():
-            loc = e["loc"]
-            top = loc[0] if loc else None
-            if e["type"] == "extra_forbidden":
-                hint = did_you_mean(str(top), fields)
-                self._err(key_mark_of(body, top), f"unknown parameter {top!r} for {what}",
-                          expected=", ".join(fields) or "no parameters",
-                          hint=f"did you mean {hint!r}?" if hint else None)
-            elif e["type"] == "missing" and len(loc) == 1:
-                desc = model.model_fields[top].description if top in model.model_fields else ""
-                self._err(nmark, f"missing required parameter {top!r} for {what}",
-                          expected=f"{top}: <{desc or 'value'}>")
-            else:
-                where = ".".join(str(x) for x in loc)
-                mark = mark_of(body, top, nmark)
-                self._err(mark, f"parameter {where!r} of {what}: {e['msg']}",
-                          found=repr(e.get("input")))
+            diags, bad = pydantic_diagnostics(exc, model, body, nmark, ntype)
+            self.diags.extend(diags)
+            ok = {k: v for k, v in data.items() if k in model.model_fields and k not in bad}
+            return name, model.model_construct(**ok)
 
     def _check_roles(self, model, params: BaseModel, body: LDict, what: str) -> None:
         if self.rig_roles is None:
             return
         for fname, ref in roles_of(model).items():
-            value = getattr(params, fname)
+            value = getattr(params, fname, None)
             if value is None:
                 continue
             known = self.rig_roles.get(ref.kind, set())
-            for v in (value if isinstance(value, list) else [value]):
+            values = value if isinstance(value, list) else [value]
+            raw = body.get(fname)
+            for i, v in enumerate(values):
                 if v not in known:
-                    hint = did_you_mean(v, known)
-                    self._err(mark_of(body, fname), f"{what}.{fname}: the rig has no {ref.kind[:-1]} {v!r}",
-                              expected=", ".join(sorted(known)) or f"no {ref.kind}",
+                    hint = did_you_mean(str(v), known)
+                    where = mark_of(raw, i) if isinstance(raw, LList) else mark_of(body, fname)
+                    self._err(where, f"{what}.{fname}: the rig has no {ref.kind[:-1]} {v!r}",
+                              expected=", ".join(sorted(known)) or f"no {ref.kind}", found=repr(v),
                               hint=f"did you mean {hint!r}?" if hint else None)
 
     def _control(self, ntype, body: LDict, nmark: Mark, stack) -> NodeSpec | None:
         is_comp = ntype in COMPOSITES
         model = COMPOSITES.get(ntype) or DECORATORS[ntype]
         want, other = ("children", "child") if is_comp else ("child", "children")
-        if other in body:
-            self._err(key_mark_of(body, other), f"{ntype} takes '{want}', not '{other}'",
-                      expected="a list of nodes" if is_comp else "exactly one node")
         name, params = self._params(model, body, nmark, ntype, skip=("children", "child"))
-        raw_children = body.get(want)
         children: list[NodeSpec] = []
-        if is_comp:
-            if not isinstance(raw_children, list) or len(raw_children) == 0:
-                n = len(raw_children) if isinstance(raw_children, list) else 0
-                self._err(mark_of(body, want, nmark) if want in body else nmark,
-                          f"wrong child count for {ntype}", expected="at least 1 child",
-                          found=f"{n} children")
-            else:
-                for i, c in enumerate(raw_children):
-                    spec = self._node(c, mark_of(raw_children, i), stack)
-                    if spec is not None:
-                        children.append(spec)
-        else:
-            if raw_children is None:
-                self._err(nmark, f"wrong child count for {ntype}", expected="exactly 1 child",
-                          found="0 children")
-            elif isinstance(raw_children, list):
-                self._err(mark_of(body, want), f"wrong child count for {ntype}", expected="exactly 1 child",
-                          found=f"a list of {len(raw_children)}", hint="wrap several nodes in a sequence")
-            else:
-                spec = self._node(raw_children, mark_of(body, want), stack)
+
+        def add(items, marks_of) -> None:
+            for i, c in enumerate(items):
+                spec = self._node(c, marks_of(i), stack)
                 if spec is not None:
                     children.append(spec)
-        if params is None or (is_comp and not children) or (not is_comp and len(children) != 1):
-            return None
+
+        if other in body:
+            self._err(key_mark_of(body, other), f"{ntype} takes '{want}', not '{other}'",
+                      expected="a list of nodes" if is_comp else "exactly one node",
+                      found=f"'{other}'")
+        if want not in body:
+            if other in body:         # reported above; still check what was written there
+                alt = body[other]
+                if isinstance(alt, list):
+                    add(alt, lambda i: mark_of(alt, i))
+                elif alt is not None:
+                    add([alt], lambda i: mark_of(body, other))
+            else:
+                self._err(nmark, f"wrong child count for {ntype}",
+                          expected=f"'{want}:' with " + ("at least 1 child" if is_comp else "exactly 1 child"),
+                          found="no children")
+        else:
+            raw = body[want]
+            if is_comp:
+                if isinstance(raw, list) and raw:
+                    add(raw, lambda i: mark_of(raw, i))
+                elif isinstance(raw, list) or raw is None:
+                    self._err(mark_of(body, want, nmark), f"wrong child count for {ntype}",
+                              expected="at least 1 child", found="0 children")
+                else:
+                    self._err(mark_of(body, want, nmark), f"the children of {ntype} must be a list",
+                              expected="a list of nodes", found=type(raw).__name__,
+                              hint="write each child as an item: '- point_servo: {...}'")
+                    if isinstance(raw, dict):
+                        add([raw], lambda i: mark_of(body, want))
+            else:
+                if raw is None:
+                    self._err(mark_of(body, want, nmark), f"wrong child count for {ntype}",
+                              expected="exactly 1 child", found="0 children")
+                elif isinstance(raw, list):
+                    self._err(mark_of(body, want), f"wrong child count for {ntype}", expected="exactly 1 child",
+                              found=f"a list of {len(raw)}", hint="wrap several nodes in a sequence")
+                    add(raw, lambda i: mark_of(raw, i))
+                else:
+                    add([raw], lambda i: mark_of(body, want))
         return NodeSpec(ntype, "composite" if is_comp else "decorator", name or ntype, nmark, params,
                         children)
 
@@ -445,16 +546,18 @@ class TaskLoader:
         for k in extra:
             hint = did_you_mean(str(k), ("use", "with", "name"))
             self._err(key_mark_of(body, k), f"unknown key {k!r} in subtree call", expected="use, with, name",
-                      hint=f"did you mean {hint!r}?" if hint else None)
+                      found=repr(k), hint=f"did you mean {hint!r}?" if hint else None)
         use = body.get("use")
         if not isinstance(use, str):
-            self._err(nmark, "subtree call needs 'use: <subtree name>'", found=repr(use))
+            self._err(mark_of(body, "use", nmark) if "use" in body else nmark,
+                      "subtree call needs 'use: <subtree name>'", expected="use: <subtree name>",
+                      found=repr(use) if "use" in body else "no 'use'")
             return None
         sub = self.subtrees.get(use)
         if sub is None:
             hint = did_you_mean(use, self.subtrees)
             self._err(mark_of(body, "use"), f"unknown subtree {use!r}",
-                      expected=", ".join(sorted(self.subtrees)) or "no subtrees defined",
+                      expected=", ".join(sorted(self.subtrees)) or "no subtrees defined", found=repr(use),
                       hint=f"did you mean {hint!r}?" if hint else None)
             return None
         if use in stack:
@@ -463,24 +566,38 @@ class TaskLoader:
         args = body.get("with") or {}
         if not isinstance(args, dict):
             self._err(mark_of(body, "with"), "'with' must be a mapping of parameter values",
-                      found=repr(args))
+                      expected="a mapping", found=repr(plain(args)))
             return None
         env = dict(self._task_env)          # task parameters are visible in subtrees too
+        marks = dict(self._task_marks)
         for k, v in args.items():
             if k not in sub.params:
                 hint = did_you_mean(str(k), sub.params)
                 self._err(key_mark_of(args, k), f"subtree {use!r} has no parameter {k!r}",
-                          expected=", ".join(sub.params) or "no parameters",
+                          expected=", ".join(sub.params) or "no parameters", found=repr(k),
                           hint=f"did you mean {hint!r}?" if hint else None)
             else:
                 env[k] = v
+                marks[k] = mark_of(args, k)
+        missing = False
         for k, default in sub.params.items():
             if k not in args:
                 if default is None:
-                    self._err(nmark, f"subtree {use!r} needs parameter {k!r}", expected=f"with: {{{k}: ...}}")
+                    missing = True
+                    self._err(nmark, f"subtree {use!r} needs parameter {k!r}", expected=f"with: {{{k}: ...}}",
+                              found="no value")
                 else:
                     env[k] = default
-        node = self._node(self._subst(sub.tree, env, sub.mark), sub.mark, stack + (use,))
+                    if k in sub.param_marks:
+                        marks[k] = sub.param_marks[k]
+                    else:
+                        marks.pop(k, None)
+        before = len(self.diags)
+        node = self._node(self._subst(sub.tree, env, sub.mark, marks), sub.mark, stack + (use,))
+        if missing:
+            # the body cannot be checked without the missing values: keep its structure (for the
+            # data flow) but not the errors that follow from the missing parameter
+            del self.diags[before:]
         if node is not None and isinstance(body.get("name"), str):
             node.name = body["name"]
         return node
@@ -491,27 +608,29 @@ class TaskLoader:
         one type."""
         written: dict[str, tuple[str, Mark]] = {}
         for node in root.walk():
-            if node.kind != "leaf":
+            if node.kind != "leaf" or node.params is None:
                 continue
             model = type(node.params)
             for fname, port in ports_of(model).items():
-                value = getattr(node.params, fname)
-                if value is None:
+                value = getattr(node.params, fname, None)
+                if not isinstance(value, str) or not KEY_PATTERN.match(value):
                     continue
                 key = key_name(value)
+                where = node.marks.get(fname, node.mark)
                 if key in written and written[key][0] != port.type_name:
                     t, m = written[key]
-                    self._err(node.mark, f"type clash on blackboard key {value}: {node.type}.{fname} "
+                    self._err(where, f"type clash on blackboard key {value}: {node.type}.{fname} "
                               f"uses it as {port.type_name}", expected=t, found=port.type_name,
                               hint=f"written as {t} at {m}")
                     continue
                 if port.direction == "in" and key not in written:
-                    self._err(node.mark, f"blackboard key {value} is read by {node.type}.{fname} but no "
-                              f"earlier leaf writes it",
+                    self._err(where, f"blackboard key {value} is read by {node.type}.{fname} but no "
+                              f"earlier leaf writes it", expected=f"a leaf writing {value} before this one",
+                              found="none",
                               hint=("written keys so far: " + ", ".join("{%s}" % k for k in written))
                               if written else "no key has been written before this leaf")
                 elif port.direction in ("out", "inout") and key not in written:
-                    written[key] = (port.type_name, node.mark)
+                    written[key] = (port.type_name, where)
 
 
 def load_task(path, registry: Registry, rig_roles=None, overrides=None, include_path=None) -> TaskSpec:
