@@ -17,6 +17,7 @@ from typing import Any, Callable, Iterable
 from pydantic import BaseModel
 
 KINDS = ("leaves", "robots", "cameras", "detectors")
+SINGULAR = {"leaves": "leaf", "robots": "robot", "cameras": "camera", "detectors": "detector"}
 GROUP_PREFIX = "uibvs_bt."
 
 
@@ -148,24 +149,24 @@ class Registry:
     def get(self, kind: str, name: str) -> PluginInfo:
         """The plugin, or PluginError saying why not (unknown + did-you-mean, failed, duplicate)."""
         if (kind, name) in self.duplicates:
-            raise PluginError(f"{kind[:-1]} plugin {name!r} is registered twice: "
+            raise PluginError(f"{SINGULAR[kind]} plugin {name!r} is registered twice: "
                               f"{' and '.join(self.duplicates[(kind, name)])}")
         info = self.plugins[kind].get(name)
         if info is not None:
             return info
         for f in self.failures:
             if f.kind == kind and f.name == name:
-                raise PluginError(f"{kind[:-1]} plugin {name!r} from {f.source} failed to load: {f.error}")
+                raise PluginError(f"{SINGULAR[kind]} plugin {name!r} from {f.source} failed to load: {f.error}")
         hint = did_you_mean(name, self.plugins[kind])
         known = ", ".join(self.names(kind)) or "none"
-        raise PluginError(f"unknown {kind[:-1]} plugin {name!r}"
+        raise PluginError(f"unknown {SINGULAR[kind]} plugin {name!r}"
                           + (f"; did you mean {hint!r}?" if hint else "") + f" (known: {known})")
 
     def problems(self) -> list[str]:
         """Human-readable load failures and duplicates."""
-        out = [f"{f.kind[:-1]} plugin {f.name!r} from {f.source} failed to load: {f.error}"
+        out = [f"{SINGULAR[f.kind]} plugin {f.name!r} from {f.source} failed to load: {f.error}"
                for f in self.failures]
-        out += [f"{k[:-1]} plugin {n!r} is registered twice: {' and '.join(srcs)}"
+        out += [f"{SINGULAR[k]} plugin {n!r} is registered twice: {' and '.join(srcs)}"
                 for (k, n), srcs in self.duplicates.items()]
         return out
 

@@ -151,6 +151,7 @@ def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | 
                 tel = ctx.telemetry
                 tip = root.tip()
                 leaf = tip.name if tip is not None else ""
+                tel.leaf = leaf
                 recorder.tick(t, tick, leaf, robot.coordinates(), _vec(tel.target), _vec(tel.features),
                               _vec(tel.goal), tel.error_px, tel.condition, tel.error_deg)
                 record_events(t)

@@ -16,6 +16,18 @@ def _model_schema(model, defs: dict) -> dict:
     return schema
 
 
+PARAM_REF = {"type": "string", "pattern": r"^\$\{[A-Za-z_][A-Za-z0-9_]*\}$",
+             "description": "a task or subtree parameter, substituted before validation"}
+
+
+def _allow_param_refs(body: dict) -> dict:
+    """Any parameter value may be written as ${name} in a file (substituted at load)."""
+    for name, prop in list(body.get("properties", {}).items()):
+        if name != "name":
+            body["properties"][name] = {"anyOf": [prop, {"$ref": "#/$defs/param_ref"}]}
+    return body
+
+
 def _node_variant(name: str, body: dict) -> dict:
     return {"type": "object", "properties": {name: body}, "required": [name],
             "additionalProperties": False}
@@ -30,15 +42,15 @@ def task_schema(registry: Registry) -> dict[str, Any]:
         body = _model_schema(info.params_model, defs)
         body.setdefault("properties", {})["name"] = {"type": "string", "description": "display name"}
         body["description"] = info.description
-        variants.append(_node_variant(name, body))
+        variants.append(_node_variant(name, _allow_param_refs(body)))
     for name, model in COMPOSITES.items():
-        body = _model_schema(model, defs)
+        body = _allow_param_refs(_model_schema(model, defs))
         body.setdefault("properties", {}).update(
             name={"type": "string"}, children={"type": "array", "items": node_ref, "minItems": 1})
         body["required"] = sorted(set(body.get("required", [])) | {"children"})
         variants.append(_node_variant(name, body))
     for name, model in DECORATORS.items():
-        body = _model_schema(model, defs)
+        body = _allow_param_refs(_model_schema(model, defs))
         body.setdefault("properties", {}).update(name={"type": "string"}, child=node_ref)
         body["required"] = sorted(set(body.get("required", [])) | {"child"})
         variants.append(_node_variant(name, body))
@@ -47,6 +59,7 @@ def task_schema(registry: Registry) -> dict[str, Any]:
         "properties": {"use": {"type": "string"}, "with": {"type": "object"}, "name": {"type": "string"}},
         "required": ["use"], "additionalProperties": False}))
     defs["node"] = {"oneOf": variants}
+    defs["param_ref"] = PARAM_REF
     props = {
         "task": {"type": "string", "description": "task name"},
         "description": {"type": "string"},

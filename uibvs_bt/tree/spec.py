@@ -169,6 +169,10 @@ def pydantic_diagnostics(exc: ValidationError, model: type[BaseModel], body: Any
     diags: list[Diagnostic] = []
     bad: set[str] = set()
     grouped: dict[tuple, list[dict]] = {}
+    # a misspelt required parameter is one mistake: "unknown 'secnds', did you mean 'seconds'?"
+    # without a second "missing required parameter 'seconds'"
+    meant = {did_you_mean(str(e["loc"][0]), fields) for e in exc.errors()
+             if e["type"] == "extra_forbidden" and e["loc"]}
     for e in exc.errors():
         loc = tuple(e["loc"])
         top = loc[0] if loc else None
@@ -180,6 +184,8 @@ def pydantic_diagnostics(exc: ValidationError, model: type[BaseModel], body: Any
                                     expected=", ".join(fields) or "no parameters", found=repr(top),
                                     hint=f"did you mean {hint!r}?" if hint else None))
         elif e["type"] == "missing" and len(loc) == 1:
+            if top in meant:
+                continue
             f = model.model_fields.get(top)
             desc = f.description if f is not None else ""
             diags.append(Diagnostic(node_mark, f"missing required parameter {top!r} for {what}",
@@ -191,8 +197,11 @@ def pydantic_diagnostics(exc: ValidationError, model: type[BaseModel], body: Any
         mark = _locate(body, path)[1] or mark_of(body, top, node_mark)
         msgs = list(dict.fromkeys(e["msg"] for e in errs))
         f = model.model_fields.get(top) if isinstance(top, str) else None
-        if len(msgs) == 1 and msgs[0].startswith("Input should be "):
-            expected = msgs[0][len("Input should be "):]
+        type_error = all(e["type"].endswith(("_type", "_parsing")) for e in errs)
+        if f is not None and (len(errs) > 1 or (type_error and len(path) == 1)):
+            expected = _type_label(f)             # e.g. "int", "float | list[float] | None"
+        elif msgs[0].startswith("Input should be "):
+            expected = msgs[0][len("Input should be "):].split(", unable to")[0]   # "greater than 0"
         else:
             expected = _type_label(f) if f is not None else None
         where = ".".join(str(x) for x in path) or "(all)"
@@ -520,20 +529,20 @@ class TaskLoader:
                 if isinstance(raw, list) and raw:
                     add(raw, lambda i: mark_of(raw, i))
                 elif isinstance(raw, list) or raw is None:
-                    self._err(mark_of(body, want, nmark), f"wrong child count for {ntype}",
+                    self._err(key_mark_of(body, want), f"wrong child count for {ntype}",
                               expected="at least 1 child", found="0 children")
                 else:
-                    self._err(mark_of(body, want, nmark), f"the children of {ntype} must be a list",
+                    self._err(key_mark_of(body, want), f"the children of {ntype} must be a list",
                               expected="a list of nodes", found=type(raw).__name__,
                               hint="write each child as an item: '- point_servo: {...}'")
                     if isinstance(raw, dict):
                         add([raw], lambda i: mark_of(body, want))
             else:
                 if raw is None:
-                    self._err(mark_of(body, want, nmark), f"wrong child count for {ntype}",
+                    self._err(key_mark_of(body, want), f"wrong child count for {ntype}",
                               expected="exactly 1 child", found="0 children")
                 elif isinstance(raw, list):
-                    self._err(mark_of(body, want), f"wrong child count for {ntype}", expected="exactly 1 child",
+                    self._err(key_mark_of(body, want), f"wrong child count for {ntype}", expected="exactly 1 child",
                               found=f"a list of {len(raw)}", hint="wrap several nodes in a sequence")
                     add(raw, lambda i: mark_of(raw, i))
                 else:
