@@ -1,0 +1,414 @@
+"""Rendered mosquito-dissector scene (EXP-1): the micro stage's forceps, a homing cone, a blade
+and a tray, seen by two cameras as pybullet TinyRenderer images with shadows.
+
+`RenderedDissectorWorld` has the API of the projective `StageWorld` (robot, cameras, points,
+tool points, advance, project, ground_truth) and adds `render(camera)`, the image. The scene's
+geometry and appearance come from a YAML file (`scenes/dissector.yaml` by default), so other
+layouts need no code. Ground-truth pixels come from the same `PinholeCamera` the renderer uses.
+
+    python -m uibvs_sim.dissector [--frames 10]     # render times per frame
+"""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from .camera import PinholeCamera, rotation_about_axis
+from .render import (Light, RenderCamera, RenderScene, forceps_mesh, rounded_cone_mesh, time_renders,
+                     tray_mesh)
+from .stage import CartesianStage
+from .world import StageWorld, _shadow, _tray_z_counts
+
+SCENES_DIR = Path(__file__).resolve().parent / "scenes"
+DEFAULT_SCENE = SCENES_DIR / "dissector.yaml"
+_VISIBILITY_MARGIN = 0.05      # of the image's short side
+
+
+# -- the scene file ------------------------------------------------------------------------------------
+Vec2 = tuple[float, float]
+Vec3 = tuple[float, float, float]
+RGB = tuple[int, int, int]
+
+
+class _Spec(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class TraySpec(_Spec):
+    centre_xy_mm: Vec2 = Field((0.0, 0.0), description="tray centre (x, y)")
+    size_mm: Vec2 = Field(..., description="tray extent along x and y")
+    thickness_mm: float = Field(2.0, gt=0, description="box thickness below the top surface")
+    top_z_mm: float = Field(..., description="z of the tray's top surface (the plane the tip touches)")
+    rgb: RGB = Field(..., description="colour")
+
+
+class ConeSpec(_Spec):
+    base_centre_xy_mm: Vec2 = Field(..., description="base centre on the tray (x, y)")
+    base_radius_mm: float = Field(..., gt=0, description="base radius")
+    height_mm: float = Field(..., gt=0, description="base to geometric vertex")
+    tip_rounding_mm: float = Field(0.5, ge=0, description="geometric vertex to rounded apex")
+    rgb: RGB = Field(..., description="colour")
+
+
+class BladeSpec(_Spec):
+    centre_xy_mm: Vec2 = Field(..., description="plate centre (x, y); it stands on the tray")
+    width_mm: float = Field(..., gt=0, description="plate width (horizontal)")
+    height_mm: float = Field(..., gt=0, description="plate height (vertical)")
+    thickness_mm: float = Field(..., gt=0, description="plate thickness")
+    yaw_deg: float = Field(0.0, description="rotation of the plate about z from the x-z plane")
+    goal: Literal["centre", "top_edge"] = Field("centre", description="the `blade_centre` point: the plate's "
+                                                "centre, or the middle of its top edge")
+    rgb: RGB = Field(..., description="colour")
+
+
+class ForcepsSpec(_Spec):
+    shaft_radius_mm: float = Field(..., gt=0, description="shaft radius")
+    shaft_length_mm: float = Field(..., gt=0, description="shaft length above the taper")
+    taper_length_mm: float = Field(..., gt=0, description="length of the conical tip")
+    rgb: RGB = Field(..., description="colour")
+
+
+class StageSpec(_Spec):
+    counts_per_mm: float = Field(2000.0, gt=0, description="encoder counts per mm")
+    limits_counts: tuple[Vec2, Vec2, Vec2] = Field(..., description="travel limits per axis (counts)")
+    tip_at_origin_counts: Vec3 = Field(..., description="counts that put the tip at the world origin")
+    rotation_deg: Vec3 = Field((0.0, 0.0, 0.0), description="stage axes vs world, Rz @ Ry @ Rx (deg)")
+    accel_counts_s2: float = Field(20000.0, gt=0, description="acceleration limit per axis")
+
+
+class StartSpec(_Spec):
+    centre_mm: Vec3 = Field(..., description="centre of the start box")
+    half_size_mm: Vec3 = Field(..., description="half extents of the start box")
+    cone_distance_mm: Vec2 = Field((3.0, 5.0), description="allowed distance of the start from the cone vertex")
+
+
+class CameraSpec(_Spec):
+    target_mm: Vec3 = Field(..., description="point on the optical axis at `distance_mm`")
+    distance_mm: float = Field(..., gt=0, description="camera centre to target")
+    azimuth_deg: float = Field(..., description="compass direction of the view (from +x towards +y)")
+    below_horizontal_deg: float = Field(..., gt=0, lt=90, description="angle of the view below horizontal")
+    roll_deg: float = Field(0.0, description="roll about the optical axis")
+    field_of_view_mm: float = Field(..., gt=0, description="scene extent across the image's short side at the target")
+
+
+class LightSpec(_Spec):
+    tilt_deg: float = Field(..., gt=0, lt=80, description="light direction from the vertical")
+    azimuth_deg: float = Field(..., description="compass direction from the scene to the light")
+    ambient: float = Field(0.35, ge=0, description="ambient coefficient")
+    diffuse: float = Field(0.75, ge=0, description="diffuse coefficient")
+    specular: float = Field(0.0, ge=0, description="specular coefficient")
+
+
+class RenderSpec(_Spec):
+    background_rgb: RGB = Field((225, 228, 232), description="colour where no body is")
+    shadow_bias_texels: float = Field(1.0, gt=0, description="shadow test margin in shadow-map texels")
+    supersample: int = Field(1, ge=1, le=4, description="render at N x resolution and box-filter down")
+
+
+class DissectorScene(_Spec):
+    """The scene file: every length in mm, world z up."""
+
+    units: Literal["mm"] = Field("mm", description="length unit of every value")
+    description: str = Field("", description="free text")
+    tray: TraySpec
+    cone: ConeSpec
+    blade: BladeSpec
+    forceps: ForcepsSpec
+    stage: StageSpec
+    start_region: StartSpec
+    tray_approach_offset_counts: Vec3 = Field(..., description="blade centre -> point above the tray (counts)")
+    cameras: dict[str, CameraSpec] = Field(..., min_length=1, description="cameras by name")
+    light: LightSpec
+    render: RenderSpec = Field(default_factory=RenderSpec)
+
+
+def load_scene(scene=None) -> tuple[DissectorScene, str]:
+    """Scene spec from a path (absolute, relative to the working directory, or a name in
+    `uibvs_sim/scenes/`), a mapping, or None (the default file). Returns (spec, source)."""
+    if isinstance(scene, DissectorScene):
+        return scene, "<spec>"
+    if isinstance(scene, dict):
+        data, source = scene, "<dict>"
+    else:
+        path = DEFAULT_SCENE if scene is None else Path(scene)
+        if not path.is_file():
+            for cand in (SCENES_DIR / path, SCENES_DIR / f"{path}.yaml"):
+                if cand.is_file():
+                    path = cand
+                    break
+            else:
+                known = ", ".join(sorted(p.stem for p in SCENES_DIR.glob("*.yaml")))
+                raise ValueError(f"scene: no file {str(scene)!r} (shipped scenes: {known})")
+        with open(path) as fh:
+            data = yaml.safe_load(fh)
+        source = str(path)
+    try:
+        return DissectorScene.model_validate(data), source
+    except ValidationError as exc:
+        lines = [f"{source}: {'.'.join(str(x) for x in e['loc'])}: {e['msg']}" for e in exc.errors()]
+        raise ValueError("invalid dissector scene:\n" + "\n".join(lines)) from None
+
+
+def _rot_xyz(deg) -> np.ndarray:
+    rx, ry, rz = np.deg2rad(np.asarray(deg, dtype=float))
+    return (rotation_about_axis([0, 0, 1], rz) @ rotation_about_axis([0, 1, 0], ry)
+            @ rotation_about_axis([1, 0, 0], rx))
+
+
+def _blade_goal(spec: DissectorScene) -> np.ndarray:
+    b = spec.blade
+    up = b.height_mm if b.goal == "top_edge" else 0.5 * b.height_mm
+    return np.array([*b.centre_xy_mm, spec.tray.top_z_mm + up])
+
+
+def _camera(name: str, spec: CameraSpec, image_size, k1: float, k2: float) -> PinholeCamera:
+    W, H = image_size
+    az, el = np.deg2rad(spec.azimuth_deg), np.deg2rad(spec.below_horizontal_deg)
+    d = np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), -np.sin(el)])
+    target = np.asarray(spec.target_mm, dtype=float)
+    fx = spec.distance_mm * min(W, H) / spec.field_of_view_mm
+    cam = PinholeCamera.look_at(name, target - spec.distance_mm * d, target, up=(0.0, 0.0, 1.0), fx=fx,
+                                width=W, height=H, k1=k1, k2=k2)
+    if spec.roll_deg:
+        cam.perturb(spec.roll_deg, axis_cam=(0.0, 0.0, 1.0))
+    return cam
+
+
+# -- the world -----------------------------------------------------------------------------------------
+class RenderedDissectorWorld(StageWorld):
+    """The dissector stage world with pybullet images.
+
+    Static points: `cone_vertex` (the cone's GEOMETRIC vertex, above its rounded apex),
+    `blade_centre` (centre of the plate), `tray_point` (on the tray plane below the approach
+    point). Tool points: `tool_tip` and `tool_shadow` (tip + t·light_dir on the tray plane).
+    `cameras` are the ground-truth `PinholeCamera`s (no pixel noise: noise is in the images);
+    `render_cameras` render through them, so perturbing a camera moves image and ground truth.
+    """
+
+    def __init__(self, spec: DissectorScene, stage: CartesianStage, cameras: dict[str, PinholeCamera],
+                 approach_counts, seed=None, noise_std: float = 0.0, blur_sigma: float = 0.0,
+                 supersample: int | None = None, source: str = "<spec>"):
+        self.spec = spec
+        self.source = source
+        light = Light.from_angles(spec.light.tilt_deg, spec.light.azimuth_deg, ambient=spec.light.ambient,
+                                  diffuse=spec.light.diffuse, specular=spec.light.specular)
+        tray_z = spec.tray.top_z_mm
+        cone_base = np.array([*spec.cone.base_centre_xy_mm, tray_z])
+        self.approach_counts = np.asarray(approach_counts, dtype=float)
+        ax, ay = self.approach_counts[:2]
+        tray_counts = np.array([ax, ay, _tray_z_counts(stage, tray_z, (ax, ay))])
+        points = {"cone_vertex": cone_base + [0.0, 0.0, spec.cone.height_mm],
+                  "blade_centre": _blade_goal(spec),
+                  "tray_point": stage.tip_world(tray_counts)}
+        points["tray_point"][2] = tray_z
+        super().__init__(stage, cameras, points, tray_z, light.direction_w, seed)
+
+        supersample = spec.render.supersample if supersample is None else int(supersample)
+        fx_min = min(c.fx for c in self.cameras.values()) * supersample
+        reach = max(s.distance_mm for s in spec.cameras.values())
+        # Render unit: big enough that TinyRenderer's fixed 0.05-unit shadow margin can hold the
+        # bias a light ~2.5 camera distances away needs (see render.py).
+        nominal_bias = spec.render.shadow_bias_texels * 2.5 * reach / fx_min
+        self.scene = RenderScene(light, spec.render.background_rgb, shadows=True,
+                                 unit_mm=max(1.0, nominal_bias / 0.045),
+                                 shadow_bias_texels=spec.render.shadow_bias_texels)
+        t = spec.tray
+        tc = np.array([*t.centre_xy_mm, tray_z])
+        self.scene.add_mesh("tray", tray_mesh(0.5 * t.size_mm[0], 0.5 * t.size_mm[1], t.thickness_mm), t.rgb, tc,
+                            caster=False)
+        hx, hy = 0.5 * t.size_mm[0], 0.5 * t.size_mm[1]
+        self.scene.add_receiver(tc + np.array([[-hx, -hy, 0], [hx, -hy, 0], [hx, hy, 0], [-hx, hy, 0]]))
+        cone_mesh, self.cone_info = rounded_cone_mesh(spec.cone.base_radius_mm, spec.cone.height_mm,
+                                                      spec.cone.tip_rounding_mm)
+        self.scene.add_mesh("cone", cone_mesh, spec.cone.rgb, cone_base)
+        b = spec.blade
+        self.scene.add_box("blade", [0.5 * b.width_mm, 0.5 * b.thickness_mm, 0.5 * b.height_mm], b.rgb,
+                           [*b.centre_xy_mm, tray_z + 0.5 * b.height_mm],
+                           rotation_about_axis([0, 0, 1], np.deg2rad(b.yaw_deg)))
+        f = spec.forceps
+        self.scene.add_mesh("forceps", forceps_mesh(f.shaft_radius_mm, f.shaft_length_mm, f.taper_length_mm),
+                            f.rgb, self.robot.tip_world())
+        root = np.random.SeedSequence([0 if seed is None else int(seed), 0xD155])
+        self.render_cameras = {name: RenderCamera(cam, blur_sigma, noise_std, seed=child, supersample=supersample)
+                               for (name, cam), child in zip(self.cameras.items(), root.spawn(len(self.cameras)))}
+        self._cache: dict[str, tuple[tuple, np.ndarray]] = {}
+        self.renders = 0          # pybullet renders so far (the cache saves the others)
+
+    # -- ground truth ----------------------------------------------------------------------------
+    def project(self, camera_name: str) -> dict[str, np.ndarray]:
+        """Ideal ground-truth pixels (lens distortion, no noise) of every point; NaN where not visible."""
+        cam = self.camera(camera_name)
+        pts = self.all_points()
+        px, vis = cam.project_ideal(np.array(list(pts.values())))
+        px = np.where(vis[:, None], px, np.nan)
+        return {name: px[i].copy() for i, name in enumerate(pts)}
+
+    def approach_world(self) -> np.ndarray:
+        """Tip position (mm) at blade counts + tray_approach_offset_counts."""
+        return self.stage.tip_world(self.approach_counts)
+
+    def ground_truth(self) -> dict:
+        gt = super().ground_truth()
+        gt["tray_approach_counts"] = self._entry(self.approach_counts)
+        gt["tray_approach_offset_counts"] = list(map(float, self.spec.tray_approach_offset_counts))
+        gt["cone"] = {"geometric_vertex_mm": self.points["cone_vertex"].tolist(),
+                      "rounded_apex_z_mm": self.spec.tray.top_z_mm + self.cone_info["rounded_apex_z_mm"],
+                      "tip_sphere_radius_mm": self.cone_info["tip_sphere_radius_mm"]}
+        gt["scene_file"] = self.source
+        return gt
+
+    # -- images ----------------------------------------------------------------------------------
+    def render(self, camera_name: str) -> np.ndarray:
+        """RGB uint8 (H, W, 3) of one camera at the current state (one exposure per frame).
+
+        The forceps body is put at the stage's tip first. A second call in the same frame, with
+        the tip and the camera unchanged, returns the same exposure without rendering again.
+        """
+        rc = self.render_cameras.get(camera_name)
+        if rc is None:
+            self.camera(camera_name)  # ValueError listing the cameras
+        cam = rc.camera
+        tip = self.robot.tip_world()
+        key = (self.frame_index, tip.tobytes(), cam.R_cw.tobytes(), cam.t_cw.tobytes())
+        hit = self._cache.get(camera_name)
+        if hit is not None and hit[0] == key:
+            return hit[1].copy()
+        self.scene.set_pose("forceps", tip)
+        img = rc.render(self.scene, light_anchor_w=tip)
+        self.renders += 1
+        self._cache[camera_name] = (key, img)
+        return img.copy()
+
+    def visibility_problems(self, margin_frac: float = _VISIBILITY_MARGIN) -> list[str]:
+        """What the layout must show but a camera does not (within a margin): [] when all is well."""
+        s = self.spec
+        tray_z = s.tray.top_z_mm
+        cone_base = np.array([*s.cone.base_centre_xy_mm, tray_z])
+        ang = np.linspace(0, 2 * np.pi, 8, endpoint=False)
+        rim = cone_base + s.cone.base_radius_mm * np.column_stack([np.cos(ang), np.sin(ang), 0 * ang])
+        approach = self.approach_world()
+        tip = self.robot.tip_world()
+        must = {"cone_vertex": self.points["cone_vertex"], "blade_centre": self.points["blade_centre"],
+                "tray_point": self.points["tray_point"], "tray_approach": approach,
+                "tray_approach_shadow": self.shadow_of(approach), "tool_tip": tip, "tool_shadow": self.shadow_of(tip)}
+        must.update({f"cone_rim{i}": p for i, p in enumerate(rim)})
+        must.update({f"blade_corner{i}": p for i, p in enumerate(self.scene.corners_w("blade"))})
+        problems = []
+        for name, cam in self.cameras.items():
+            m = margin_frac * min(cam.width, cam.height)
+            px, vis = cam.project_ideal(np.array(list(must.values())))
+            ok = vis & (px[:, 0] >= m) & (px[:, 0] <= cam.width - 1 - m) & (px[:, 1] >= m) \
+                & (px[:, 1] <= cam.height - 1 - m)
+            problems += [f"{name}: {p} not in view" for p, good in zip(must, ok) if not good]
+        return problems
+
+    def close(self) -> None:
+        """Release the pybullet client (also done when the world is garbage-collected)."""
+        self.scene.close()
+
+
+def dissector_world(scene=None, seed: int = 0, image_size=(320, 240), noise_std: float = 0.0,
+                    blur_sigma: float = 0.0, k1: float = 0.0, k2: float = 0.0, speed_counts_s: float = 2000.0,
+                    start=None, supersample: int | None = None) -> RenderedDissectorWorld:
+    """Rendered dissector world from a scene file (path, name or dict; default scenes/dissector.yaml).
+
+    The tip starts at `start` (stage counts) or, seeded, at a random point of the scene's start
+    region `cone_distance_mm` from the cone vertex with the tip and its shadow in both views.
+    `noise_std` is in 0–255 intensity levels, `blur_sigma` in pixels; k1, k2 distort both cameras.
+    """
+    spec, source = load_scene(scene)
+    try:
+        size = tuple(int(s) for s in image_size)
+        ok = len(size) == 2 and all(s > 0 and s == float(v) for s, v in zip(size, image_size))
+    except (TypeError, ValueError):
+        ok = False
+    if not ok:
+        raise ValueError(f"image_size: expected (width, height) positive integers, got {image_size!r}")
+    st = spec.stage
+    axes = _rot_xyz(st.rotation_deg)
+    origin = -axes @ (np.asarray(st.tip_at_origin_counts, dtype=float) / st.counts_per_mm)
+    stage_kw = dict(counts_per_mm=st.counts_per_mm, limits_counts=st.limits_counts,
+                    max_speed_counts_s=speed_counts_s, max_accel_counts_s2=st.accel_counts_s2,
+                    origin_mm=origin, axes_world=axes)
+    probe = CartesianStage(initial_counts=np.asarray(st.tip_at_origin_counts, float), **stage_kw)
+    cams = {n: _camera(n, c, size, k1, k2) for n, c in spec.cameras.items()}
+    approach = probe.counts_for_tip_world(_blade_goal(spec)) + np.asarray(spec.tray_approach_offset_counts, float)
+    light = Light.from_angles(spec.light.tilt_deg, spec.light.azimuth_deg)
+    tray_z = spec.tray.top_z_mm
+
+    def visible(p_w) -> bool:
+        pts = np.vstack([p_w, _shadow(p_w, tray_z, light.direction_w)])
+        for c in cams.values():
+            m = _VISIBILITY_MARGIN * min(c.width, c.height)
+            px, vis = c.project_ideal(pts)
+            if not (np.all(vis) and np.all(px >= m) and np.all(px <= [c.width - 1 - m, c.height - 1 - m])):
+                return False
+        return True
+
+    if start is None:
+        rng = np.random.default_rng([int(seed), 0x57A7])
+        sr = spec.start_region
+        cone_vertex = np.array([*spec.cone.base_centre_xy_mm, tray_z + spec.cone.height_mm])
+        for _ in range(500):
+            p = np.asarray(sr.centre_mm) + rng.uniform(-1.0, 1.0, 3) * np.asarray(sr.half_size_mm)
+            counts = np.round(probe.counts_for_tip_world(p))
+            tip = probe.tip_world(counts)
+            dist = np.linalg.norm(tip - cone_vertex)
+            if sr.cone_distance_mm[0] <= dist <= sr.cone_distance_mm[1] and visible(tip):
+                start_counts = counts
+                break
+        else:
+            raise ValueError(f"{source}: no start in start_region that is {sr.cone_distance_mm} mm from the "
+                             "cone vertex and visible (with its shadow) in every camera")
+    else:
+        start_counts = np.asarray(start, dtype=float)
+        if start_counts.shape != (3,) or not np.all(np.isfinite(start_counts)):
+            raise ValueError(f"start: expected 3 finite stage counts, got {start!r}")
+    stage = CartesianStage(initial_counts=start_counts, **stage_kw)
+    world = RenderedDissectorWorld(spec, stage, cams, approach, seed=seed, noise_std=noise_std,
+                                   blur_sigma=blur_sigma, supersample=supersample, source=source)
+    problems = [p for p in world.visibility_problems() if "tool_" not in p or start is None]
+    if problems:
+        world.close()
+        raise ValueError(f"{source}: layout not fully visible: " + "; ".join(problems))
+    return world
+
+
+def render_times(image_sizes=((320, 240), (640, 480)), frames: int = 10, supersample: int = 1) -> dict:
+    """Mean seconds per rendered frame (shadows on) per image size and camera, tip moving each frame."""
+    out = {}
+    for size in image_sizes:
+        w = dissector_world(image_size=size, supersample=supersample)
+        for name in w.camera_names:
+            step = iter(range(10 ** 6))
+
+            def one():
+                w.robot.command(w.robot.coordinates() + [0.0, 0.0, 40.0 * ((next(step) % 2) * 2 - 1)])
+                w.advance(0.05)
+                return w.render(name)
+            out[(tuple(size), name)] = time_renders(one, frames)
+        w.close()
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description="Render times of the dissector scene (TinyRenderer, shadows on).")
+    ap.add_argument("--frames", type=int, default=10)
+    ap.add_argument("--supersample", type=int, default=1)
+    args = ap.parse_args(argv)
+    for (size, cam), s in render_times(frames=args.frames, supersample=args.supersample).items():
+        print(f"{size[0]}x{size[1]} {cam:9s} {1000 * s:7.1f} ms/frame (supersample {args.supersample})")
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    raise SystemExit(main())
+
+
+__all__ = ["RenderedDissectorWorld", "DissectorScene", "dissector_world", "load_scene", "render_times",
+           "DEFAULT_SCENE"]
