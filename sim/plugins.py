@@ -73,6 +73,14 @@ class _WorldRobot:
     def speed_limits(self) -> np.ndarray:
         return self._robot.speed_limits()
 
+    def unit_conversions(self) -> dict[str, tuple[str, float]]:
+        """Extra units results are also reported in: axis → (unit, factor); counts → mm for a stage."""
+        cpm = getattr(self._robot, "counts_per_mm", None)
+        if cpm is None:
+            return {}
+        return {n: ("mm", 1.0 / cpm) for n, u in zip(self.coordinate_names, self.coordinate_units)
+                if u == "counts"}
+
     def __getattr__(self, name: str) -> Any:
         # Only reached for attributes not found normally (e.g. tip_world, joint_positions).
         robot = self.__dict__.get("_robot")

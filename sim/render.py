@@ -40,7 +40,31 @@ from typing import Sequence
 
 import cv2
 import numpy as np
-import pybullet as pb
+
+
+def _import_pybullet_quietly():
+    """pybullet prints a build banner from C at import; keep the terminal (and JSON output) clean."""
+    import ctypes
+    import os
+    import sys
+    sys.stdout.flush()
+    sys.stderr.flush()
+    saved = {fd: os.dup(fd) for fd in (1, 2)}
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    for fd in saved:
+        os.dup2(devnull, fd)
+    try:
+        import pybullet
+        ctypes.CDLL(None).fflush(None)
+    finally:
+        for fd, keep in saved.items():
+            os.dup2(keep, fd)
+            os.close(keep)
+        os.close(devnull)
+    return pybullet
+
+
+pb = _import_pybullet_quietly()
 
 from .camera import PinholeCamera
 

@@ -11,9 +11,11 @@ from pydantic import BaseModel, ConfigDict, Field, PositiveInt
 
 from uibvs_bt.interfaces import Frame, RigContext
 
-from .dissector import dissector_world
 from .plugins import _params, _seed, _WorldRobot
 from .world import ProjectiveCamera
+
+# The rendering stack (pybullet) is imported when a rendered rig is built, not when the registry
+# lists plugins.
 
 
 class RenderedDissectorRobot(_WorldRobot):
@@ -45,6 +47,7 @@ class RenderedDissectorRobot(_WorldRobot):
     def __init__(self, params=None, context: RigContext | None = None):
         p = _params(type(self), params)
         context = RigContext() if context is None else context
+        from .dissector import dissector_world
         world = dissector_world(scene=p.scene, seed=_seed(p.seed, context), image_size=tuple(p.image_size),
                                 noise_std=p.noise_std, blur_sigma=p.blur_sigma, k1=p.k1, k2=p.k2,
                                 speed_counts_s=p.speed_counts_s, supersample=p.supersample)

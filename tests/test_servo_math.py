@@ -104,7 +104,8 @@ def test_lm_update_equals_broyden(case):
     b.reset(J)
     lm.reset(J)
     assert b.update(dr, df) and lm.update(dr, df)
-    scale = max(np.abs(b.J).max(), np.abs(J).max())      # relative to the matrices involved
+    # relative to the matrices involved (with a floor: subnormal entries have no relative precision)
+    scale = max(np.abs(b.J).max(), np.abs(J).max(), 1e-12)
     assert np.abs(b.J - lm.J).max() / scale <= 1e-8
 
 

@@ -44,6 +44,14 @@ class Robot(Protocol):
 
 
 @runtime_checkable
+class UnitConversions(Protocol):
+    """Optional robot capability: other units to report stored results in (e.g. counts → mm)."""
+
+    def unit_conversions(self) -> dict[str, tuple[str, float]]:
+        """axis name → (unit, factor): value_in_unit = factor × coordinate."""
+
+
+@runtime_checkable
 class Spinner(Protocol):
     """Optional robot capability: rotate the tool about its own axis (e.g. to drive a screw)."""
 

@@ -109,7 +109,7 @@ def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | 
     truth = rig.ground_truth()
     if truth:
         recorder.set_ground_truth(truth)
-    ctx = RunContext(rig, store=lambda label, values, units: recorder.store(label, values, units))
+    ctx = RunContext(rig, store=lambda label, values, units, extra: recorder.store(label, values, units, extra))
     root = build_tree(task, registry, ctx)
     nodes = list(root.iterate())
     last_status = {id(n): Status.INVALID for n in nodes}

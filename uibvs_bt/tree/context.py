@@ -91,7 +91,7 @@ class Telemetry:
 class RunContext:
     """Handed to every leaf: rig, blackboard, result store, and per-tick frame/detection caches."""
 
-    def __init__(self, rig: Rig, store: Callable[[str, dict, dict], None] | None = None):
+    def __init__(self, rig: Rig, store: Callable[[str, dict, dict, dict], None] | None = None):
         self.rig = rig
         self.blackboard = Blackboard()
         self._store = store
@@ -127,7 +127,8 @@ class RunContext:
             self._detections[key] = detect_all(self.rig.detectors[detector], self.frames(cameras))
         return self._detections[key]
 
-    def store(self, label: str, values: dict[str, float], units: dict[str, str]) -> str:
+    def store(self, label: str, values: dict[str, float], units: dict[str, str],
+              extra: dict | None = None) -> str:
         """Keep a result (e.g. calibrated joint positions); returns the label actually used."""
         final = label
         n = 2
@@ -136,5 +137,5 @@ class RunContext:
             n += 1
         self.stored[final] = Coordinates(dict(values), dict(units))
         if self._store is not None:
-            self._store(label, values, units)
+            self._store(label, values, units, extra or {})
         return final

@@ -490,7 +490,12 @@ class StoreJoints(Leaf):
         names = [robot.coordinate_names[i] for i in idx]
         values = {n: float(r[i]) for n, i in zip(names, idx)}
         units = {n: robot.coordinate_units[i] for n, i in zip(names, idx)}
-        self.ctx.store(self.params.label, values, units)
+        conv = getattr(robot, "unit_conversions", lambda: {})()
+        extra = {}
+        if any(n in conv for n in names):
+            extra["converted"] = {"values": {n: conv[n][1] * values[n] for n in names if n in conv},
+                                  "units": {n: conv[n][0] for n in names if n in conv}}
+        self.ctx.store(self.params.label, values, units, extra)
         if self.params.output:
             self.ctx.blackboard.set(self.key("output"), Coordinates(values, units))
         return self.succeed(f"stored {self.params.label}")
