@@ -75,7 +75,7 @@ def cmd_run(args) -> int:
     try:
         result = run_task(task, rig, reg, out=args.out, seed=args.seed,
                           progress=None if args.quiet else sys.stderr, max_ticks=args.max_ticks,
-                          command_line=["uibvs"] + sys.argv[1:])
+                          command_line=["uibvs"] + sys.argv[1:], save_frames=args.save_frames)
     except InvalidFile as exc:
         _print_diags(exc.diagnostics)
         return EXIT_INVALID
@@ -194,6 +194,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=None, help="seed for simulated rigs")
     p.add_argument("--max-ticks", type=int, default=None, help="stop (robot halted) after N ticks")
     p.add_argument("--quiet", action="store_true", help="no live progress line")
+    p.add_argument("--save-frames", action="store_true",
+                   help="write camera frames with detections drawn to RUN/frames/ when leaves finish")
     include_opt(p)
     p.set_defaults(fn=cmd_run)
 

@@ -96,8 +96,11 @@ class Progress:
 def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | str | None = None,
              seed: int | None = None, progress: TextIO | None = sys.stderr,
              max_ticks: int | None = None, command_line: list[str] | None = None,
-             run_dir: Path | None = None, on_tick=None) -> RunResult:
-    """Run a validated task on a rig and write the run folder (under `out`, default ./runs)."""
+             run_dir: Path | None = None, on_tick=None, save_frames: bool = False) -> RunResult:
+    """Run a validated task on a rig and write the run folder (under `out`, default ./runs).
+
+    `save_frames` writes the camera frames with that tick's detections drawn into frames/ each
+    time a leaf that looked at the cameras succeeds (e.g. after every detect and servo)."""
     rig, _ = build_rig(rig_spec, registry, seed)
     robot = rig.robot
     run_dir = Path(run_dir) if run_dir else new_run_dir(Path(out or "runs"), task.name)
@@ -125,6 +128,15 @@ def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | 
             robot.stop()
             recorder.event(rig.clock.now(), "robot", "STOP", f"stop issued: {why}")
 
+    def snapshot(leaf_name: str) -> None:
+        """Frames of every camera with every rig detector's result drawn (--save-frames)."""
+        from .record.frames import save_frames as write
+        cams = tuple(rig.cameras)
+        for role in rig.detectors:
+            ctx.detect(role, cams)
+        stem = f"{tick:05d}_{leaf_name.replace(' ', '_').replace('/', '_')}"
+        write(run_dir / "frames", stem, ctx.tick_frames(), ctx.tick_detections())
+
     def record_events(t: float) -> None:
         nonlocal failure_reason
         for n in nodes:
@@ -135,6 +147,8 @@ def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | 
                 if s == Status.FAILURE and getattr(n, "reason", ""):
                     failure_reason = f"{n.name}: {n.reason}"
                 recorder.event(t, n.name, s.value, msg or "")
+                if save_frames and s in (Status.SUCCESS, Status.FAILURE) and not n.children:
+                    snapshot(n.name)
 
     try:
         with _Interrupt() as interrupt:

@@ -42,7 +42,7 @@ stage:                      # tip = origin + R @ (counts - tip_at_origin_counts)
   limits_counts: [[0, 100000], [0, 100000], [0, 100000]]
   tip_at_origin_counts: [50000, 50000, 50000]
   rotation_deg: [0.0, 0.0, 0.0]       # small stage misalignment, applied as Rz @ Ry @ Rx
-  accel_counts_s2: 20000.0
+  accel_counts_s2: 200000.0          # 100 mm/s²: the stage keeps up with per-frame servo targets
 
 start_region:               # seeded random tip start: a box, kept at this distance from the cone vertex
   centre_mm: [-2.0, 0.5, 1.0]

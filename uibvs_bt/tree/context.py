@@ -127,6 +127,18 @@ class RunContext:
             self._detections[key] = detect_all(self.rig.detectors[detector], self.frames(cameras))
         return self._detections[key]
 
+    def tick_frames(self) -> dict[str, Frame]:
+        """Frames grabbed this tick, by camera."""
+        return dict(self._frames)
+
+    def tick_detections(self) -> dict[str, dict[str, Detection]]:
+        """This tick's detections by camera, then by detector role."""
+        out: dict[str, dict[str, Detection]] = {}
+        for (role, cams), dets in self._detections.items():
+            for cam, det in zip(cams, dets):
+                out.setdefault(cam, {})[role] = det
+        return out
+
     def store(self, label: str, values: dict[str, float], units: dict[str, str],
               extra: dict | None = None) -> str:
         """Keep a result (e.g. calibrated joint positions); returns the label actually used."""

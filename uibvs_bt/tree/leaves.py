@@ -16,8 +16,8 @@ from ..servo import (BroydenEstimator, CentralDifferenceProbe, ControllerConfig,
                      Outcome, ProbeError, ServoInputError, ServoLoop, distance_feature,
                      make_estimator, orientation_features, point_features)
 from .context import Coordinates, Goal, JacobianEstimate, RunContext
-from .ports import (In, LeafParams, OptionalIn, OptionalInOut, OptionalOut, OptionalRoles, Out,
-                    Role, key_name)
+from .ports import (In, LeafParams, OptionalIn, OptionalInOut, OptionalOut, OptionalRole,
+                    OptionalRoles, Out, Role, key_name)
 
 Step = Union[float, list[float]]
 
@@ -277,6 +277,10 @@ class _Servo(Leaf):
         max_reinits: int = Field(2, ge=0, description="Jacobian re-initialisations on stall/divergence")
         max_ticks: int = Field(3000, ge=1, description="tick budget")
         lost_ticks: int = Field(3, ge=0, description="ticks a feature may be missing before failing")
+        goal_detector: OptionalRole("detectors") = Field(
+            None, description="re-detect the goal with this detector while servoing, so the goal "
+                              "follows a camera that was moved (default: the goal key stays fixed)")
+        redetect_every: int = Field(1, ge=1, description="ticks between goal re-detections")
 
     def tolerance(self) -> float:
         return self.params.tolerance_px
@@ -319,6 +323,20 @@ class _Servo(Leaf):
     def min_feature_step(self) -> float:
         return self.params.min_feature_step_px
 
+    def _track_goal(self) -> None:
+        """Re-detect a static goal: if a camera moved, its image position moved with it."""
+        role = getattr(self.params, "goal_detector", None)
+        if role is None or self.ctx.tick % self.params.redetect_every:
+            return
+        dets = self.ctx.detect(role, self._cams)
+        if not all(d.found for d in dets):
+            return                              # keep the last goal; a miss is not a new goal
+        self._goal = Goal(points={c: np.atleast_2d(d.points) for c, d in zip(self._cams, dets)},
+                          angles={c: d.angle for c, d in zip(self._cams, dets)}, frames=1)
+        self._source.goal_obj = self._goal
+        if self.feature_kind == "point":
+            self._loop.set_goal(self._source.goal_vector(self._loop.goal.size))
+
     def report_error(self, worst: float) -> None:
         self.ctx.telemetry.error_px = worst
 
@@ -334,6 +352,7 @@ class _Servo(Leaf):
             return self.running("converged: settling")
         r = robot.coordinates()
         f = self._source.observe()
+        self._track_goal()
         tel.features, tel.goal = f.values, self._loop.goal
         try:
             tick = self._loop.tick(r[self._axes], f, settled=robot.is_settled())
@@ -349,7 +368,8 @@ class _Servo(Leaf):
             self._settling = True
             return self.running("converged: settling")
         if tick.outcome.finished:
-            return self.fail(f"{tick.outcome.value}: {tick.reason}" if tick.reason else tick.outcome.value)
+            detail = tick.reason if tick.reason and tick.reason != tick.outcome.value else ""
+            return self.fail(f"{tick.outcome.value}: {detail}" if detail else tick.outcome.value)
         if tick.target is not None:
             full = r.copy()
             full[self._axes] = tick.target

@@ -62,6 +62,10 @@ def Role(kind: str):
     return Annotated[str, RoleRef(kind)]
 
 
+def OptionalRole(kind: str):
+    return Annotated[Optional[str], RoleRef(kind)]
+
+
 def OptionalRoles(kind: str):
     return Annotated[Optional[list[str]], RoleRef(kind)]
 

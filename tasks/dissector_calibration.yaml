@@ -1,0 +1,49 @@
+task: dissector_calibration
+description: >
+  EXP-1: self-calibration of the mosquito-dissection robot from two uncalibrated camera views.
+  Home: detect the homing cone's geometric vertex, initialise the image Jacobian, point-servo the
+  closed forceps onto it, store the joints. Blade: the same for the centre of the cutting blade.
+  Tray: move above the tray, 1-DoF servo down on the tip-to-shadow distance in the side view until
+  tip and shadow coincide, store Z.
+rig: ../rigs/dissector_rendered.yaml
+params:
+  speed: 4000                 # servo speed per axis, counts/s (2000 counts = 1 mm)
+  tolerance_px: 0.2           # point servo tolerance per camera
+  tray_offset: {x: -8000, y: -22000, z: -2000}   # counts from the blade centre to ~2 mm above a free tray area
+subtrees:
+  calibrate_point:
+    params: {goal_detector: null, label: null}
+    tree:
+      sequence:
+        name: calibrate ${label}
+        children:
+          - detect: {name: "detect ${label}", detector: "${goal_detector}", output: "{goal}", frames: 5}
+          - init_jacobian: {name: "probe ${label}", tool: forceps_tip, output: "{J}", speed: "${speed}"}
+          - point_servo:
+              name: servo ${label}
+              tool: forceps_tip
+              goal: "{goal}"
+              jacobian: "{J}"
+              tolerance_px: "${tolerance_px}"
+              speed: "${speed}"
+              goal_detector: "${goal_detector}"     # the goal follows a camera that is bumped
+          - store_joints: {name: "store ${label}", label: "${label}", output: "{${label}_joints}"}
+tree:
+  sequence:
+    name: calibration
+    children:
+      - subtree: {use: calibrate_point, with: {goal_detector: cone_vertex, label: home}}
+      - subtree: {use: calibrate_point, with: {goal_detector: blade_centre, label: blade}}
+      - sequence:
+          name: calibrate tray
+          children:
+            - move_to: {name: "above tray", start: "{blade_joints}", offset: "${tray_offset}"}
+            - shadow_servo:
+                name: servo tray
+                tool: forceps_tip
+                shadow: tip_shadow
+                camera: side
+                axis: z
+                speed: "${speed}"
+                tolerance_px: "${tolerance_px}"
+            - store_joints: {name: "store tray", label: tray, axes: [z]}

@@ -1,0 +1,54 @@
+"""EXP-1 end to end in the rendered dissector scene (pybullet frames, shadows): the full
+self-calibration task — cone vertex, blade, 1-DoF shadow servo to the tray — checked against ground
+truth; and the Table I arithmetic.
+
+The run here uses rigs/dissector_rendered_truth.yaml, whose detectors report the simulation's
+ground-truth projections: it measures the task, servo and scene, not the OpenCV detectors (those
+are measured on rendered frames in tests/test_vision_rendered.py)."""
+import numpy as np
+import pytest
+import yaml
+
+from uibvs_sim.exp1 import DEFAULT_TASK, ROOT, CalibrationRun, calibrate_once, table_markdown
+
+COUNTS_PER_MM = 2000.0
+TRUTH_RIG = ROOT / "rigs" / "dissector_rendered_truth.yaml"
+
+
+@pytest.fixture(scope="module")
+def rendered_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("exp1")
+    return calibrate_once(DEFAULT_TASK, TRUTH_RIG, seed=3, speed_mm_s=2.0, out=out)
+
+
+def test_full_rendered_calibration_matches_ground_truth(rendered_run):
+    run = rendered_run
+    assert run.status == "succeeded", run.reason
+    assert set(run.errors_mm) == {"home", "blade", "tray"}
+    for label, err in run.errors_mm.items():
+        dist = float(np.sqrt(np.nansum(np.square(err))))
+        print(f"\n{label}: error {dist * 1000:.1f} µm ({err})")
+        # 320×240 over a ~22 mm field: 1 px ≈ 0.09 mm; the 0.2 px tolerance spans ≈ 0.02 mm
+        assert dist < 0.03, (label, err)
+    stored = yaml.safe_load(open(f"{run.run_dir}/result.yaml"))["stored"]
+    assert stored["home"]["units"]["x"] == "counts"
+    assert stored["home"]["converted"]["units"]["x"] == "mm"
+    assert stored["home"]["converted"]["values"]["x"] == pytest.approx(
+        stored["home"]["values"]["x"] / COUNTS_PER_MM)
+    assert list(stored["tray"]["values"]) == ["z"]
+
+
+def test_table_reports_signed_axis_errors_and_distance():
+    runs = [CalibrationRun(i, 1.0, "succeeded", "", "", 1.0, 10,
+                           {"home": [0.01 * (i + 1), -0.02, 0.0], "blade": [0.0, 0.0, 0.03],
+                            "tray": [np.nan, np.nan, -0.01 * (i + 1)]}) for i in range(3)]
+    runs.append(CalibrationRun(9, 1.0, "failed", "lost", "", 1.0, 10, {}))
+    table = table_markdown(runs, [1.0])
+    home = next(line for line in table.splitlines() if line.startswith("| home"))
+    cells = [c.strip() for c in home.strip("|").split("|")]
+    assert cells[2] == "3/4"                                  # the failed run is counted, not averaged
+    assert float(cells[3]) == pytest.approx(0.02) and float(cells[5]) == pytest.approx(-0.02)
+    d = np.sqrt(np.array([0.01, 0.02, 0.03]) ** 2 + 0.02 ** 2)
+    assert float(cells[9]) == pytest.approx(d.mean(), abs=1e-4)
+    tray = next(line for line in table.splitlines() if line.startswith("| tray"))
+    assert "–" in tray and float(tray.split("|")[10]) == pytest.approx(0.02, abs=1e-4)

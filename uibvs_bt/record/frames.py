@@ -1,0 +1,44 @@
+"""Camera frames with this tick's detections drawn on them (`uibvs run --save-frames`)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+_COLOURS = [(255, 64, 64), (64, 200, 64), (64, 128, 255), (255, 160, 0), (200, 64, 255), (0, 200, 200)]
+
+
+def annotate(image: np.ndarray, detections: dict[str, object]) -> np.ndarray:
+    """RGB copy of `image` with each found detection marked (circle + label), misses listed."""
+    out = np.ascontiguousarray(image.copy())
+    scale = max(1, out.shape[1] // 320)
+    y_text = 12 * scale
+    for i, (role, det) in enumerate(sorted(detections.items())):
+        colour = _COLOURS[i % len(_COLOURS)]
+        if getattr(det, "found", False) and det.points is not None:
+            for u, v in np.atleast_2d(det.points):
+                if np.isfinite(u) and np.isfinite(v):
+                    c = (int(round(u * 4)), int(round(v * 4)))      # 2 fractional bits: sub-pixel
+                    cv2.circle(out, c, 3 * scale * 4, colour, 1, cv2.LINE_AA, shift=2)
+            cv2.putText(out, role, (int(det.points[0][0]) + 5 * scale, int(det.points[0][1]) - 4 * scale),
+                        cv2.FONT_HERSHEY_SIMPLEX, 0.3 * scale, colour, 1, cv2.LINE_AA)
+        else:
+            cv2.putText(out, f"{role}: not found", (4, y_text), cv2.FONT_HERSHEY_SIMPLEX, 0.3 * scale,
+                        colour, 1, cv2.LINE_AA)
+            y_text += 12 * scale
+    return out
+
+
+def save_frames(folder: Path, stem: str, frames: dict, detections: dict[str, dict]) -> list[Path]:
+    """Write one annotated PNG per camera frame that has an image; returns the files."""
+    folder.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for cam, frame in frames.items():
+        if getattr(frame, "image", None) is None:
+            continue
+        img = annotate(frame.image, detections.get(cam, {}))
+        path = folder / f"{stem}_{cam}.png"
+        cv2.imwrite(str(path), cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
+        paths.append(path)
+    return paths
