@@ -20,7 +20,8 @@ A target counts as visible when the geometry says it can be measured: the point 
 its object the detector needs (cone flanks, the blade's top-face corners and both ends, the tip's
 taper, the shadow of the taper on the tray) are in the image and not hidden by another body, and
 a shadow falls on the tray, not on the cone or blade. Found rate and errors are over visible frames;
-"hidden&found" counts detections on frames where the target is not visible.
+"hidden: found" counts detections (all views of a detector) on frames where the target is not
+visible by that rule, with their largest error (a partly hidden target can still be measurable).
 """
 from __future__ import annotations
 
@@ -177,7 +178,7 @@ def run_config(size, noise, blur, frames, jitter_deg, seed, dets):
     world = dissector_world(seed=seed, image_size=size, noise_std=noise, blur_sigma=blur)
     geo = Geometry(world)
     rng = np.random.default_rng([seed, size[0], int(10 * noise), int(10 * blur)])
-    res = {k: {"err": {}, "miss": {}, "hidden_found": 0, "t": []} for k in dets}
+    res = {k: {"err": {}, "miss": {}, "hidden_found": [], "t": []} for k in dets}
     render_t = []
     for label, p in tip_targets(world, rng, frames):
         move_tip(world, p)
@@ -200,7 +201,10 @@ def run_config(size, noise, blur, frames, jitter_deg, seed, dets):
                 d = det.detect(frame)
                 res[k]["t"].append(time.perf_counter() - t0)
                 if not geo.visible(cam, key, tip):
-                    res[k]["hidden_found"] += int(d.found)
+                    if d.found:
+                        gt = proj[key]
+                        res[k]["hidden_found"].append(float(np.linalg.norm(d.points[0] - gt))
+                                                      if np.all(np.isfinite(gt)) else np.inf)
                     continue
                 if d.found:
                     res[k]["err"].setdefault(name, []).append(float(np.linalg.norm(d.points[0] - proj[key])))
@@ -227,7 +231,7 @@ def main(argv=None) -> int:
     dets = {k: (mk(), key, views, sets) for k, (mk, key, views, sets) in DETECTORS.items()}
     print(f"frames/goal {args.frames}, camera jitter ≤ {args.jitter_deg:g}°, seed {args.seed}")
     print(f"{'size':>8} {'noise':>5} {'blur':>4}  {'detector':7} {'view':8} {'found':>7} {'rate':>5} "
-          f"{'median':>7} {'p95':>6} {'max':>6} {'hid&fnd':>7} {'ms/frame':>8}")
+          f"{'median':>7} {'p95':>6} {'max':>6} {'hidden: found (max err)':>23} {'ms/frame':>8}")
     for size, noise, blur in itertools.product(sizes, noises, blurs):
         res, rt = run_config(size, noise, blur, args.frames, args.jitter_deg, args.seed, dets)
         tag = f"{size[0]}x{size[1]:<4} {noise:5g} {blur:4g}"
@@ -240,7 +244,9 @@ def main(argv=None) -> int:
                 stats = (f"{np.median(e):7.3f} {np.percentile(e, 95):6.3f} {e.max():6.3f}" if len(e)
                          else f"{'—':>7} {'—':>6} {'—':>6}")
                 rate = f"{len(e) / n:5.0%}" if n else "   —"
-                print(f"{tag}  {k:7} {view:8} {len(e):3d}/{n:<3d} {rate} {stats} {r['hidden_found']:7d} {ms:8.1f}")
+                hf = r["hidden_found"]
+                hid = f"{len(hf):3d} ({max(hf):.2f} px)" if hf else "  0"
+                print(f"{tag}  {k:7} {view:8} {len(e):3d}/{n:<3d} {rate} {stats} {hid:>23} {ms:8.1f}")
                 if args.reasons:
                     for why in sorted(set(miss)):
                         print(f"{'':28}{miss.count(why)}× {why[:110]}")

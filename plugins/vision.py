@@ -66,11 +66,12 @@ tests/test_vision_detectors.py): cone vertex median 0.04 px, max 0.19 px over 60
 apex 3–7 px from the vertex); centroid ≤ 0.05 px; blade top-edge middle of a shaded box median
 0.06 px, max 0.11 px; forceps tip median 0.14 px, max 0.54 px; shadow tip median 0.14 px, max
 0.29 px. On rendered dissector frames (pybullet TinyRenderer, no anti-aliasing, 320×240 and
-640×480, noise 0/2, blur 0/0.7; `python benchmarks/detectors.py`): cone vertex median ≤ 0.27 px,
-p95 ≤ 0.6 px; forceps tip median ≤ 0.4 px, p95 ≤ 0.9 px (side view; overhead a few per cent are
-not found where the tip crosses the blade's edges); blade top-edge middle median ≤ 0.35 px; shadow
-tip median 0.6–1.0 px — the rendered shadow itself lies ~0.7 px off the geometric one and within
-~1 mm of contact loses its tip to the shadow map.
+640×480, noise 0/2, blur 0/0.7; `python benchmarks/detectors.py`): cone vertex median ≤ 0.25 px,
+p95 ≤ 0.6 px; forceps tip median ≤ 0.38 px, p95 ≤ 0.76 px in the side view (overhead p95 up to
+1.2 px, and at 320×240 8–38 % not found where the tip is seen against the blade or crossing its
+edges); blade top-edge middle median ≤ 0.26 px, p95 ≤ 0.9 px; shadow tip median 0.5–1.0 px — the
+rendered shadow itself lies ~0.7 px off the geometric one and within ~1 mm of contact loses its
+tip to the shadow map.
 
 Limits: the silhouette must show the flanks — a cone seen nearly along its axis (e.g. an
 upright cone from a camera < 90° − half-angle off vertical) has its vertex inside the base
@@ -240,8 +241,8 @@ class BladeCentre(ColorPatchCentroid):
         occluder_hsv_low: HSV = Field(FORCEPS_HSV[0], description="top_edge: lower HSV corner of an object "
                                       "that may pass in front of the plate (the tool); its pixels are not edges")
         occluder_hsv_high: HSV = Field(FORCEPS_HSV[1], description="top_edge: upper HSV corner of that object")
-        merge_gap_px: int = Field(12, ge=0, description="top_edge: plate patches this close to the largest, or "
-                                                        "joined to it through the occluder, belong to it (px)")
+        merge_gap_px: int = Field(12, ge=0, description="top_edge: plate patches this close to the largest (split "
+                                                        "by the occluder) belong to it (px)")
 
         @model_validator(mode="after")
         def _occluder_order(self):

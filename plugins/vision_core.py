@@ -1401,7 +1401,8 @@ def _side_line(patch: Patch, p0, p1, centroid, c_in, shaded: bool, blocked=None,
     return nn, c, rms, pts[ok]
 
 
-def _strip_width(patch: Patch, n, c, p0, p1, c_in, depth: float = 6.0, trim: float = 0.15) -> float:
+def _strip_width(patch: Patch, n, c, p0, p1, c_in, depth: float = 6.0, trim: float = 0.15,
+                 blocked: np.ndarray | None = None) -> float:
     """Width (px, along −n) of a band of different brightness just inside the side n·x = c (e.g. a
     lit top face above a shaded front face), 0 when there is none or it is not resolved: a
     blurred two-step brightness model fitted to the object's brightness (its colour's component
@@ -1417,6 +1418,16 @@ def _strip_width(patch: Patch, n, c, p0, p1, c_in, depth: float = 6.0, trim: flo
         return 0.0
     base = c * n + s[:, None] * d
     t = np.arange(-2.5, depth + 1e-9, 0.25)
+    h, w = patch.mask.shape
+    xy = base[:, None, :] - t[None, :, None] * n
+    keep = np.all((xy[..., 0] >= 0) & (xy[..., 0] <= w - 1) & (xy[..., 1] >= 0) & (xy[..., 1] <= h - 1), axis=1)
+    if blocked is not None:
+        xi = np.clip(np.round(xy[..., 0]).astype(int), 0, w - 1)
+        yi = np.clip(np.round(xy[..., 1]).astype(int), 0, h - 1)
+        keep &= ~np.any(blocked[yi, xi], axis=1)
+    if keep.sum() < 5:
+        return 0.0
+    base = base[keep]
     prof = _profiles(patch, base, -n, t)
     c_out = np.broadcast_to(prof[:, :3].mean(axis=1)[:, None, :], prof.shape)
     a = c_in / max(float(np.linalg.norm(c_in)), 1e-9)
@@ -1487,7 +1498,7 @@ def plate_top_middle(patch: Patch, shaded: bool = True, blocked: np.ndarray | No
     top_k = min(pair, key=lambda k: lines[k][0][1])           # outward normal most upwards
     bot_k = pair[0] if top_k == pair[1] else pair[1]
     n, c = lines[top_k][0], lines[top_k][1]
-    w = _strip_width(patch, n, c, quad[top_k], quad[(top_k + 1) % 4], c_in)
+    w = _strip_width(patch, n, c, quad[top_k], quad[(top_k + 1) % 4], c_in, blocked=blocked)
     mid_line = _hline(n, c - 0.5 * w)
     E = [_hmeet(mid_line, _hline(lines[k][0], lines[k][1])) for k in ends]
     if E[0] is None or E[1] is None:
