@@ -162,3 +162,36 @@ tree:
     assert result.stored["tray"]["units"] == {"z": "counts"}
     # 0.2 px in the side view at ~150 mm ≈ 10 µm ≈ 20 counts
     assert abs(z - truth["tray_z_counts"]) < 40, (z, truth["tray_z_counts"])
+
+
+def test_timeout_halts_the_servo_and_stops_the_robot(tmp_path):
+    """A timeout decorator (rig clock) halts a running servo; the halted leaf stops the robot."""
+    task = tmp_path / "timeout.yaml"
+    task.write_text("""
+task: timeout
+tree:
+  sequence:
+    children:
+      - detect: {detector: cone_vertex, output: "{goal}"}
+      - timeout:
+          seconds: 1.0
+          child: {point_servo: {tool: forceps_tip, goal: "{goal}", speed: 500}}
+""")
+    reg = default_registry()
+    rig_spec = load_rig(RIGS / "projective_stage.yaml", reg)
+    stops = []
+
+    def spy(tick, ctx):                 # count the robot stops the leaves issue
+        robot = ctx.rig.robot
+        if not hasattr(robot, "_spied"):
+            real = robot.stop
+            robot._spied = True
+            robot.stop = lambda: (stops.append(tick), real())[1]
+    result = run_task(load_task(task, reg, rig_spec.roles()), rig_spec, reg, out=tmp_path,
+                      progress=None, on_tick=spy)
+    assert result.status == "failed"
+    events = [json.loads(x) for x in (result.run_dir / "events.jsonl").read_text().splitlines()]
+    assert any(e["node"] == "timeout" and e["status"] == "FAILURE" for e in events)
+    assert any(e["node"] == "point_servo" and e["status"] == "INVALID" for e in events)
+    assert stops, "the halted servo did not stop the robot"
+    assert 1.0 < result.sim_time_s < 2.0
