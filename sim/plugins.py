@@ -140,20 +140,27 @@ class ProjectiveCameraPlugin(ProjectiveCamera):
 
         view: str | None = Field(None, description="world camera to look through; None uses the role name")
 
+    kind = "projective"
+    robots_hint = "projective_stage or projective_ur10"
+
+    @staticmethod
+    def accepts(world) -> bool:
+        return isinstance(world, ProjectiveWorld)
+
     def __init__(self, params=None, context: RigContext | None = None):
         p = _params(type(self), params)
         context = RigContext() if context is None else context
         world = context.shared.get("world")
-        if not isinstance(world, ProjectiveWorld):
-            raise ValueError("projective camera: no projective world in this rig; list a projective robot "
-                             "(projective_stage or projective_ur10) before the cameras")
+        if world is None or not self.accepts(world):
+            raise ValueError(f"{self.kind} camera: no {self.kind} world in this rig; list a {self.kind} "
+                             f"robot ({self.robots_hint}) before the cameras")
         role = context.shared.get("role")
         view = p.view if p.view is not None else role
         if view is None:
-            raise ValueError("projective camera: no `view` given and no role name to use; set `view` to one of: "
-                             f"{', '.join(world.camera_names)}")
+            raise ValueError(f"{self.kind} camera: no `view` given and no role name to use; set `view` to "
+                             f"one of: {', '.join(world.camera_names)}")
         if view not in world.cameras:
-            raise ValueError(f"projective camera: view {view!r} not in the world (available: "
+            raise ValueError(f"{self.kind} camera: view {view!r} not in the world (available: "
                              f"{', '.join(world.camera_names)})")
         super().__init__(world, view, name=role if role is not None else view)
 

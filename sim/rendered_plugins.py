@@ -11,8 +11,7 @@ from pydantic import BaseModel, ConfigDict, Field, PositiveInt
 
 from uibvs_bt.interfaces import Frame, RigContext
 
-from .plugins import _params, _seed, _WorldRobot
-from .world import ProjectiveCamera
+from .plugins import ProjectiveCameraPlugin, _params, _seed, _WorldRobot
 
 # The rendering stack (pybullet) is imported when a rendered rig is built, not when the registry
 # lists plugins.
@@ -54,30 +53,15 @@ class RenderedDissectorRobot(_WorldRobot):
         self._install(world, context, p.frame_rate_hz, p.realtime_factor)
 
 
-class RenderedCameraPlugin(ProjectiveCamera):
+class RenderedCameraPlugin(ProjectiveCameraPlugin):
     """Camera of a rendered world: frames carry the RGB image and the ground-truth point projections."""
 
-    class Params(BaseModel):
-        model_config = ConfigDict(extra="forbid")
+    kind = "rendered"
+    robots_hint = "rendered_dissector"
 
-        view: str | None = Field(None, description="world camera to look through; None uses the role name")
-
-    def __init__(self, params=None, context: RigContext | None = None):
-        p = _params(type(self), params)
-        context = RigContext() if context is None else context
-        world = context.shared.get("world")
-        if world is None or not callable(getattr(world, "render", None)):
-            raise ValueError("rendered camera: no rendered world in this rig; list a rendered robot "
-                             "(rendered_dissector) before the cameras")
-        role = context.shared.get("role")
-        view = p.view if p.view is not None else role
-        if view is None:
-            raise ValueError("rendered camera: no `view` given and no role name to use; set `view` to one of: "
-                             f"{', '.join(world.camera_names)}")
-        if view not in world.cameras:
-            raise ValueError(f"rendered camera: view {view!r} not in the world (available: "
-                             f"{', '.join(world.camera_names)})")
-        super().__init__(world, view, name=role if role is not None else view)
+    @staticmethod
+    def accepts(world) -> bool:
+        return callable(getattr(world, "render", None))
 
     def grab(self) -> Frame:
         w = self.world
