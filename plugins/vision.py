@@ -184,6 +184,18 @@ def _segment(rgb: np.ndarray, p: _PatchParams, kind: str):
     return reason or (hsv, mask, labels, stats)
 
 
+def _largest_patch(frame: Frame, p: _PatchParams, name: str, kind: str, margin: int):
+    """The largest patch in the HSV range, cut out with `margin`, or a not-found Detection."""
+    rgb = vc.frame_rgb(frame, name)
+    if isinstance(rgb, str):
+        return Detection.not_found(rgb)
+    seg = _segment(rgb, p, kind)
+    if isinstance(seg, str):
+        return Detection.not_found(f"{name}: {seg}")
+    _, _, labels, stats = seg
+    return vc.cut_patch(rgb, labels, stats[0], margin=margin)
+
+
 def _wedge_detection(w: vc.Wedge, patch: vc.Patch) -> Detection:
     conf = float(math.exp(-w.tip_std_px / _CONFIDENCE_SCALE_PX))
     return Detection(True, (w.vertex + patch.offset)[None, :],
@@ -206,15 +218,9 @@ class ColorPatchCentroid:
         self.params = _params(type(self), params)
 
     def detect(self, frame: Frame) -> Detection:
-        p = self.params
-        rgb = vc.frame_rgb(frame, self.name)
-        if isinstance(rgb, str):
-            return Detection.not_found(rgb)
-        seg = _segment(rgb, p, "colour")
-        if isinstance(seg, str):
-            return Detection.not_found(f"{self.name}: {seg}")
-        _, _, labels, stats = seg
-        patch = vc.cut_patch(rgb, labels, stats[0], margin=4)
+        patch = _largest_patch(frame, self.params, self.name, "colour", margin=4)
+        if isinstance(patch, Detection):
+            return patch
         c = self._centre(patch)
         if c is None:
             return Detection.not_found(f"{self.name}: empty patch")
@@ -319,14 +325,10 @@ class ConeVertex:
 
     def detect(self, frame: Frame) -> Detection:
         p = self.params
-        rgb = vc.frame_rgb(frame, self.name)
-        if isinstance(rgb, str):
-            return Detection.not_found(rgb)
-        seg = _segment(rgb, p, "cone-colour")
-        if isinstance(seg, str):
-            return Detection.not_found(f"{self.name}: {seg}")
-        _, _, labels, stats = seg
-        patch = vc.cut_patch(rgb, labels, stats[0], margin=int(math.ceil(p.edge_window_px)) + 4)
+        patch = _largest_patch(frame, p, self.name, "cone-colour",
+                               margin=int(math.ceil(p.edge_window_px)) + 4)
+        if isinstance(patch, Detection):
+            return patch
         pts = vc.outer_contour(patch.mask)
         usable = vc.usable_contour(patch, pts)
         centroid = vc.weighted_centroid(patch.mask)

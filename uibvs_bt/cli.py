@@ -13,7 +13,7 @@ import yaml
 
 from .registry import KINDS, Registry, default_registry
 from .rig import load_rig
-from .runner import EXIT_FAILED, EXIT_INVALID, EXIT_OK, run_task
+from .runner import EXIT_INVALID, EXIT_OK, run_task
 from .tree.build import render_dot, render_text
 from .tree.schema import plugins_markdown, task_schema
 from .tree.source import Diagnostic, InvalidFile

@@ -15,7 +15,6 @@ from pathlib import Path
 from typing import TextIO
 
 import numpy as np
-import py_trees
 from py_trees.common import Status
 
 from . import __version__
