@@ -258,6 +258,13 @@ class _Body:
     position: np.ndarray
     rotation: np.ndarray
     caster: bool
+    # URDF bodies only: per link index, (8, 3) link-frame bounding box (mm) of its visuals; which
+    # links cast shadows; joint and link indices by name; link frames relative to the base (cache).
+    link_corners: dict[int, np.ndarray] | None = None
+    caster_links: frozenset[int] | None = None
+    joints: dict[str, int] | None = None
+    links: dict[str, int] | None = None
+    link_frames: dict[int, tuple[np.ndarray, np.ndarray]] | None = None
 
 
 @dataclass
@@ -269,6 +276,7 @@ class IdealRender:
     shadow_bias_mm: float
     shadow_texel_mm: float
     seconds: float
+    segmentation: np.ndarray | None = None   # (H, W) int: pybullet body uid + ((link + 1) << 24), -1 = none
 
 
 class RenderScene:
@@ -343,13 +351,148 @@ class RenderScene:
         b.rotation = np.eye(3) if rotation is None else np.asarray(rotation, dtype=float).copy()
         self._placed_origin = None  # re-place on the next render
 
-    def corners_w(self, name: str) -> np.ndarray:
+    def corners_w(self, name: str, casters_only: bool = False) -> np.ndarray:
+        """World corners (mm) of a body's bounding box; of each link's box for a URDF body
+        (`casters_only`: only the links that cast shadows)."""
         b = self._bodies[name]
-        return b.local_corners @ b.rotation.T + b.position
+        if b.link_corners is None:
+            return b.local_corners @ b.rotation.T + b.position
+        frames = self._link_frames(b)
+        pts = [c @ frames[i][0].T + frames[i][1] for i, c in b.link_corners.items()
+               if not casters_only or b.caster_links is None or i in b.caster_links]
+        if not pts:
+            return np.zeros((0, 3))
+        return np.vstack(pts) @ b.rotation.T + b.position
+
+    # -- URDF bodies ---------------------------------------------------------------------------
+    def add_urdf(self, name: str, urdf_path, position_mm=(0, 0, 0), rotation=None, urdf_unit_mm: float = 1000.0,
+                 caster=True, caster_links=None) -> None:
+        """Load a URDF (fixed base, kinematic: joints are set, never simulated) as body `name`.
+
+        `urdf_unit_mm`: the file's length unit in mm (1000 for the usual metres). Shadow-map
+        coverage uses the bounding boxes of the links' visuals; `caster_links` (link names)
+        limits it to those links (the ones near the scene), `caster=False` to none.
+        """
+        if name in self._bodies:
+            raise ValueError(f"body {name!r} already in the scene")
+        uid = pb.loadURDF(str(urdf_path), basePosition=[0.0, 0.0, 0.0], useFixedBase=True,
+                          globalScaling=float(urdf_unit_mm) / self.unit_mm, physicsClientId=self._cid)
+        if uid < 0:  # pragma: no cover - loadURDF raises instead
+            raise RuntimeError(f"pybullet could not load {urdf_path}")
+        joints, links = {}, {}
+        for j in range(pb.getNumJoints(uid, physicsClientId=self._cid)):
+            info = pb.getJointInfo(uid, j, physicsClientId=self._cid)
+            links[info[12].decode()] = j
+            if info[2] != pb.JOINT_FIXED:
+                joints[info[1].decode()] = j
+        link_corners: dict[int, list[np.ndarray]] = {}
+        for shape in pb.getVisualShapeData(uid, physicsClientId=self._cid):
+            corners = self._visual_corners(shape)
+            if corners is not None:
+                link_corners.setdefault(int(shape[1]), []).append(corners)
+        boxes = {}
+        for i, cs in link_corners.items():
+            c = np.vstack(cs)
+            lo, hi = c.min(axis=0), c.max(axis=0)
+            boxes[i] = np.array([[(hi if (k >> a) & 1 else lo)[a] for a in range(3)] for k in range(8)])
+        if caster_links is None:
+            casters = frozenset(boxes) if caster else frozenset()
+        else:
+            unknown = [n for n in caster_links if n not in links and n != "base"]
+            if unknown:
+                raise ValueError(f"caster_links: no links {unknown} in {urdf_path} (links: {', '.join(links)})")
+            casters = frozenset(-1 if n == "base" else links[n] for n in caster_links) if caster else frozenset()
+        body = _Body(uid, np.zeros((8, 3)), np.zeros(3), np.eye(3), bool(casters), link_corners=boxes,
+                     caster_links=casters, joints=joints, links=links)
+        self._bodies[name] = body
+        self.set_pose(name, position_mm, rotation)
+
+    def _visual_corners(self, shape) -> np.ndarray | None:
+        """Link-frame box corners (mm) of one getVisualShapeData entry, None for unknown shapes."""
+        geom, dims, mesh_file = shape[2], np.asarray(shape[3], dtype=float), shape[4]
+        if geom == pb.GEOM_BOX:
+            h = 0.5 * dims
+        elif geom in (pb.GEOM_CYLINDER, pb.GEOM_CAPSULE):
+            h = np.array([dims[1], dims[1], 0.5 * dims[0] + (dims[1] if geom == pb.GEOM_CAPSULE else 0.0)])
+        elif geom == pb.GEOM_SPHERE:
+            h = np.full(3, dims[0])
+        elif geom == pb.GEOM_MESH and mesh_file:
+            v = _obj_vertices(mesh_file.decode() if isinstance(mesh_file, bytes) else str(mesh_file))
+            if v is None:
+                return None
+            v = v * dims  # mesh scale, already including the global scaling
+            lo, hi = v.min(axis=0), v.max(axis=0)
+            local = np.array([[(hi if (k >> a) & 1 else lo)[a] for a in range(3)] for k in range(8)])
+            return self._visual_to_link(local, shape)
+        else:
+            return None
+        return self._visual_to_link(box_corners(h), shape)
+
+    def _visual_to_link(self, local: np.ndarray, shape) -> np.ndarray:
+        R = np.asarray(pb.getMatrixFromQuaternion(shape[6]), dtype=float).reshape(3, 3)
+        return (local @ R.T + np.asarray(shape[5], dtype=float)) * self.unit_mm
+
+    def set_joints(self, name: str, positions: dict[str, float]) -> None:
+        """Set joint angles (rad) of a URDF body by joint name."""
+        b = self._bodies[name]
+        if b.joints is None:
+            raise ValueError(f"body {name!r} has no joints (not a URDF body)")
+        for joint, value in positions.items():
+            idx = b.joints.get(joint)
+            if idx is None:
+                raise ValueError(f"body {name!r}: no joint {joint!r} (joints: {', '.join(b.joints)})")
+            pb.resetJointState(b.uid, idx, float(value), physicsClientId=self._cid)
+        b.link_frames = None
+
+    def link_frame_w(self, name: str, link: str) -> np.ndarray:
+        """World 4x4 transform (mm) of a URDF body's link frame at the current joints."""
+        b = self._bodies[name]
+        if b.links is None or link not in b.links:
+            raise ValueError(f"body {name!r}: no link {link!r}")
+        i = b.links[link]
+        R, p = self._link_frames(b, extra=(i,))[i]
+        T = np.eye(4)
+        T[:3, :3] = b.rotation @ R
+        T[:3, 3] = b.rotation @ p + b.position
+        return T
+
+    def _link_frames(self, b: _Body, extra=()) -> dict[int, tuple[np.ndarray, np.ndarray]]:
+        """Link frames relative to the base (rotation, position mm), for the links with boxes."""
+        want = set(b.link_corners or ()) | set(extra)
+        if b.link_frames is not None and want <= set(b.link_frames):
+            return b.link_frames
+        pos_b, orn_b = pb.getBasePositionAndOrientation(b.uid, physicsClientId=self._cid)
+        Rb = np.asarray(pb.getMatrixFromQuaternion(orn_b), dtype=float).reshape(3, 3)
+        pb_ = np.asarray(pos_b, dtype=float)
+        frames = {-1: (np.eye(3), np.zeros(3))}
+        for i in want - {-1}:
+            st = pb.getLinkState(b.uid, i, computeForwardKinematics=True, physicsClientId=self._cid)
+            Rl = np.asarray(pb.getMatrixFromQuaternion(st[5]), dtype=float).reshape(3, 3)
+            frames[i] = (Rb.T @ Rl, Rb.T @ (np.asarray(st[4], dtype=float) - pb_) * self.unit_mm)
+        b.link_frames = frames
+        return frames
+
+    def mask(self, segmentation: np.ndarray, name: str, links=None) -> np.ndarray:
+        """Pixels of body `name` (optionally only the named URDF links) in a render's segmentation."""
+        b = self._bodies[name]
+        seg = np.asarray(segmentation)
+        hit = (seg >= 0) & ((seg & 0xFFFFFF) == b.uid)
+        if links is None:
+            return hit
+        idx = [-1 if n == "base" else (b.links or {}).get(n) for n in links]
+        if any(i is None for i in idx):
+            raise ValueError(f"body {name!r}: unknown links in {list(links)}")
+        return hit & np.isin((seg >> 24) - 1, idx)
 
     @property
     def body_names(self) -> tuple[str, ...]:
         return tuple(self._bodies)
+
+    def _seg_flags(self) -> dict:
+        """Segmentation with link indices once a URDF body is in the scene (pixels per link)."""
+        if any(b.links is not None for b in self._bodies.values()):
+            return {"flags": pb.ER_SEGMENTATION_MASK_OBJECT_AND_LINKINDEX}
+        return {}
 
     def _place(self, origin_w: np.ndarray) -> None:
         if self._placed_origin is not None and np.array_equal(origin_w, self._placed_origin):
@@ -362,7 +505,7 @@ class RenderScene:
     # -- rendering -----------------------------------------------------------------------------
     def _needed_points(self, K: np.ndarray, R: np.ndarray, t: np.ndarray, size: tuple[int, int]) -> np.ndarray:
         """Casters' box corners and samples of the receivers' visible parts (mm)."""
-        pts = [self.corners_w(n) for n, b in self._bodies.items() if b.caster]
+        pts = [self.corners_w(n, casters_only=True) for n, b in self._bodies.items() if b.caster]
         W, H = size
         for quad in self._receivers:
             a, b, c = quad[1] - quad[0], quad[3] - quad[0], quad[2] - quad[0]
@@ -482,11 +625,11 @@ class RenderScene:
                                 lightDistance=d_r, lightColor=[1.0, 1.0, 1.0],
                                 lightAmbientCoeff=self.light.ambient, lightDiffuseCoeff=self.light.diffuse,
                                 lightSpecularCoeff=self.light.specular, renderer=pb.ER_TINY_RENDERER,
-                                physicsClientId=self._cid)
+                                physicsClientId=self._cid, **self._seg_flags())
         rgb = np.asarray(out[2], dtype=np.uint8).reshape(H, W, 4)[..., :3].copy()
         seg = np.asarray(out[4]).reshape(H, W)
         rgb[seg < 0] = np.round(self.background_rgb).astype(np.uint8)
-        self.last_render = IdealRender(rgb, d_light, bias * u, texel, time.perf_counter() - t0)
+        self.last_render = IdealRender(rgb, d_light, bias * u, texel, time.perf_counter() - t0, seg)
         return self.last_render
 
     def close(self) -> None:
@@ -610,6 +753,16 @@ class RenderCamera:
         if self.noise_std > 0:
             img = img + self._rng.normal(0.0, self.noise_std, size=img.shape).astype(np.float32)
         return np.clip(np.rint(img), 0, 255).astype(np.uint8)
+
+
+def _obj_vertices(path: str) -> np.ndarray | None:
+    """Vertices (N, 3) of a Wavefront OBJ file (file units), None if unreadable."""
+    try:
+        with open(path) as fh:
+            v = [list(map(float, ln.split()[1:4])) for ln in fh if ln.startswith("v ")]
+    except (OSError, ValueError):
+        return None
+    return np.asarray(v, dtype=float) if v else None
 
 
 def time_renders(render, frames: int = 10) -> float:
