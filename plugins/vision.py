@@ -403,36 +403,42 @@ class TaperTip:
         reason = vc.too_small_reason(kind, stats, p.min_area_px)
         if reason:
             return Detection.not_found(f"{self.name}: {reason}")
-        row = stats[0]
+        row, tool_tip = stats[0], None
         if p.mode == "shadow" and p.select == "nearest_tool":
-            row = self._nearest_tool(rgb, tool, labels, stats)
-            if isinstance(row, str):
-                return Detection.not_found(f"{self.name}: {row}")
+            found = self._nearest_tool(rgb, tool, labels, stats)
+            if isinstance(found, str):
+                return Detection.not_found(f"{self.name}: {found}")
+            row, tool_tip = found
         margin = int(math.ceil(self.cfg.edge_window_px)) + 4 + vc.BEYOND_TIP_ROWS
         patch = vc.cut_patch(rgb, labels, row, margin)
         blocked_crop = None
         if blocked is not None:
             blocked_crop = blocked[patch.y0:patch.y0 + patch.mask.shape[0], patch.x0:patch.x0 + patch.mask.shape[1]]
-        w = self.tip_of(patch, blocked_crop)
+        toward = None if tool_tip is None else tool_tip - patch.offset
+        w = self.tip_of(patch, blocked_crop, toward)
         if isinstance(w, str):
             return Detection.not_found(f"{self.name} ({p.mode}): {w}")
         return _wedge_detection(w, patch)
 
-    def tip_of(self, patch: vc.Patch, blocked: np.ndarray | None) -> vc.Wedge | str:
+    def tip_of(self, patch: vc.Patch, blocked: np.ndarray | None, toward=None) -> vc.Wedge | str:
+        """The taper's tip in `patch`; `toward` (patch coordinates) picks the end nearer it."""
         p = self.params
         if p.symmetric:
-            return vc.find_symmetric_taper(patch, self.cfg, p.window_frac, blocked)
-        w = vc.find_taper(patch, self.cfg, p.window_frac, blocked)
+            return vc.find_symmetric_taper(patch, self.cfg, p.window_frac, blocked, toward=toward)
+        w = vc.find_taper(patch, self.cfg, p.window_frac, blocked, toward=toward)
         if p.symmetric is None and p.mode == "shadow":
             # a short, wide taper has too few rows for a line per flank: take the symmetric fit
             # when it predicts the smaller error
-            ws = vc.find_symmetric_taper(patch, self.cfg, p.window_frac, blocked)
+            ws = vc.find_symmetric_taper(patch, self.cfg, p.window_frac, blocked, toward=toward)
             if not isinstance(ws, str) and (isinstance(w, str) or ws.tip_std_px < w.tip_std_px):
                 return ws
         return w
 
     def _nearest_tool(self, rgb, tool_mask, labels, stats):
-        """The shadow component nearest the tool's narrow end (its rough tip)."""
+        """The shadow component nearest the tool's narrow end (its rough tip), and that tip (image px).
+
+        The shadow's tip is then the end of that component nearer the tool's tip: near contact
+        the tool hides its shadow's tip, and the far end must not pass for it."""
         p = self.params
         tl, ts = vc.components(tool_mask)
         if len(ts) == 0 or ts[0, 5] < p.min_area_px:
@@ -451,7 +457,7 @@ class TaperTip:
             d = np.min(np.hypot(xs + row[1] - tip[0], ys + row[2] - tip[1]))
             if d < best_d:
                 best, best_d = row, d
-        return best
+        return best, tip
 
 
 def tip_shadow_distance(tool: Detection, shadow: Detection) -> float | None:

@@ -1063,7 +1063,7 @@ def fit_grid_flanks(r, xl, xr, cfg: WedgeConfig, sampling: str = "auto", tip_row
 
 
 def find_symmetric_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blocked: np.ndarray | None = None,
-                         step: float = 0.5) -> Wedge | str:
+                         step: float = 0.5, toward=None) -> Wedge | str:
     """Tip of a taper that is mirror-symmetric about its axis (the shadow of a cone on a plane,
     with the strip of its shaft's shadow behind it): the axis from the chord middles of sections
     across the strip; along it, a ramp-and-plateau model of the chord lengths near the tip (the
@@ -1071,10 +1071,10 @@ def find_symmetric_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blo
     over the tip and shoulder positions. Two unknowns for the taper instead of a line per flank,
     so a taper only a few pixels long still gives a tip; a taper longer than ~2.5 strip widths is
     left to `find_taper`."""
-    c, a, length = narrow_end(patch.mask)
-    if blocked is not None and _occluded_end(patch.mask, blocked, c, a, length) > \
-            _occluded_end(patch.mask, blocked, c, -a, length) + 0.2:
-        a = -a
+    end = _tip_end(patch, blocked, toward)
+    if isinstance(end, str):
+        return end
+    c, a, length = end
     c_in = _interior_colour(patch)
     ys, xs = np.nonzero(patch.mask)
     pix = np.column_stack([xs, ys]).astype(float)
@@ -1175,8 +1175,34 @@ def _occluded_end(mask, blocked, c, a, length, end_frac=0.15):
     return float(blocked[ring].mean()) if ring.any() else 0.0
 
 
+def _tip_end(patch: Patch, blocked, toward):
+    """Centroid, unit axis direction towards the tip end, and length of a tapered patch, or why
+    there is no visible tip end.
+
+    The tip end is the narrower end, unless that end is cut off by an occluder (`blocked`) and the
+    other is not. With `toward` (a point in patch coordinates: the tool tip, for its shadow) the
+    tip end must also be the end nearer that point; when it is not, the real tip is hidden next
+    to the tool and the far end (a shadow's flat end) must not pass for it.
+    """
+    c, a, length = narrow_end(patch.mask)
+    if blocked is not None and _occluded_end(patch.mask, blocked, c, a, length) > \
+            _occluded_end(patch.mask, blocked, c, -a, length) + _HIDDEN_END:
+        a = -a                                     # that end is cut off by an occluder, not a tip
+    if toward is not None:
+        ys, xs = np.nonzero(patch.mask)
+        s = (np.column_stack([xs, ys]) - c) @ a
+        ends = c + np.outer([s.max(), s.min()], a)
+        d = np.linalg.norm(ends - np.asarray(toward, float), axis=1)
+        if d[0] > d[1]:
+            return "its tip end is hidden next to the tool (they nearly touch)"
+    return c, a, length
+
+
+_HIDDEN_END = 0.2            # fraction of the ring around a patch end on an occluder: that end is cut off
+
+
 def find_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blocked: np.ndarray | None = None,
-               sampling: str = "auto") -> Wedge | str:
+               sampling: str = "auto", toward=None) -> Wedge | str:
     """Geometric tip of a tapered patch (a shaft ending in a cone, or just a cone).
 
     Principal axis → narrow end → sections along whole pixel rows (or columns, for an axis nearer
@@ -1187,10 +1213,10 @@ def find_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blocked: np.n
     half-pixel staircase it must produce) → their intersection. Rows follow the pixel grid so
     that a point-sampled renderer's steps are modelled exactly; a chord needs no perpendicular
     section to end on both flanks."""
-    c, a, length = narrow_end(patch.mask)
-    if blocked is not None and _occluded_end(patch.mask, blocked, c, a, length) > \
-            _occluded_end(patch.mask, blocked, c, -a, length) + 0.2:
-        a = -a                                     # that end is cut off by an occluder, not a tip
+    end = _tip_end(patch, blocked, toward)
+    if isinstance(end, str):
+        return end
+    c, a, length = end
     rgb, mask, blk = patch.rgb, patch.mask, blocked
     swap = abs(a[0]) > abs(a[1])
     if swap:                                       # work with the axis nearer the columns

@@ -19,14 +19,41 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from .camera import PinholeCamera, rotation_about_axis
-from .render import (Light, RenderCamera, RenderScene, forceps_mesh, rounded_cone_mesh, time_renders,
-                     tray_mesh)
+from .render import (Light, Mesh, RenderCamera, RenderScene, box_corners, forceps_mesh, rounded_cone_mesh,
+                     time_renders, tray_mesh)
 from .stage import CartesianStage
 from .world import StageWorld, _shadow, _tray_z_counts
 
 SCENES_DIR = Path(__file__).resolve().parent / "scenes"
 DEFAULT_SCENE = SCENES_DIR / "dissector.yaml"
 _VISIBILITY_MARGIN = 0.05      # of the image's short side
+_DECAL_GAP_MM = 0.004          # planar shadows float this far above the tray's top (against z-fighting)
+
+
+def _box_mesh(half_extents) -> Mesh:
+    """Closed box centred on its origin (only its shadow is built from it: normals are unused)."""
+    c = box_corners(half_extents)              # corner 4·ix + 2·iy + iz, i = 1 where that coordinate is +half
+    faces = [(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
+    idx = np.array([[a, b, cc, a, cc, d] for a, b, cc, d in faces]).ravel()
+    return Mesh(c, np.zeros_like(c), idx)
+
+
+def planar_shadow_mesh(mesh: Mesh, rotation, light_dir) -> Mesh:
+    """The shadow a body casts on a horizontal plane, as a flat mesh in the plane (z = 0).
+
+    Projection along the light is affine, so a body at origin p (rotation R fixed) casts
+    ``planar_shadow_mesh(mesh, R, d)`` placed at p's own shadow point: only that placement moves
+    with the body. Faces are made double-sided (projection flips the winding of half of them)
+    and face up, so the shadow is shaded like the tray it lies on.
+    """
+    d = np.asarray(light_dir, dtype=float)
+    v = mesh.vertices @ np.asarray(rotation, dtype=float).T
+    flat = v - np.outer(v[:, 2] / d[2], d)
+    flat[:, 2] = 0.0
+    tri = mesh.indices.reshape(-1, 3)
+    indices = np.concatenate([tri, tri[:, ::-1]]).ravel()
+    normals = np.tile([0.0, 0.0, 1.0], (len(flat), 1))
+    return Mesh(flat, normals, indices)
 
 
 # -- the scene file ------------------------------------------------------------------------------------
@@ -106,7 +133,14 @@ class LightSpec(_Spec):
 
 class RenderSpec(_Spec):
     background_rgb: RGB = Field((225, 228, 232), description="colour where no body is")
-    shadow_bias_texels: float = Field(1.0, gt=0, description="shadow test margin in shadow-map texels")
+    shadows: Literal["planar", "shadow_map", "none"] = Field(
+        "planar", description="planar: every body's shadow on the tray drawn as its exact projection along "
+                              "the light (geometry as sharp as the bodies'); shadow_map: TinyRenderer's "
+                              "shadow map (blocky at this scale, ~1 px off); none")
+    shadow_darkness: float = Field(0.5, gt=0, lt=1, description="planar: fraction of the lit tray's "
+                                                                "brightness a shadow removes")
+    shadow_bias_texels: float = Field(1.0, gt=0, description="shadow_map: shadow test margin in shadow-map "
+                                                             "texels")
     supersample: int = Field(1, ge=1, le=4, description="render at N x resolution and box-filter down")
 
 
@@ -214,30 +248,45 @@ class RenderedDissectorWorld(StageWorld):
         # Render unit: big enough that TinyRenderer's fixed 0.05-unit shadow margin can hold the
         # bias a light ~2.5 camera distances away needs (see render.py).
         nominal_bias = spec.render.shadow_bias_texels * 2.5 * reach / fx_min
-        self.scene = RenderScene(light, spec.render.background_rgb, shadows=True,
+        self.scene = RenderScene(light, spec.render.background_rgb, shadows=spec.render.shadows == "shadow_map",
                                  unit_mm=max(1.0, nominal_bias / 0.045),
                                  shadow_bias_texels=spec.render.shadow_bias_texels)
+        self._planar = spec.render.shadows == "planar"
         t = spec.tray
         tc = np.array([*t.centre_xy_mm, tray_z])
-        self.scene.add_mesh("tray", tray_mesh(0.5 * t.size_mm[0], 0.5 * t.size_mm[1], t.thickness_mm), t.rgb, tc,
-                            caster=False)
+        # Planar shadows lie exactly on z = top_z; the tray's own top sits a hair below them.
+        tray_drop = _DECAL_GAP_MM if self._planar else 0.0
+        self.scene.add_mesh("tray", tray_mesh(0.5 * t.size_mm[0], 0.5 * t.size_mm[1], t.thickness_mm), t.rgb,
+                            tc - [0, 0, tray_drop], caster=False)
         hx, hy = 0.5 * t.size_mm[0], 0.5 * t.size_mm[1]
         self.scene.add_receiver(tc + np.array([[-hx, -hy, 0], [hx, -hy, 0], [hx, hy, 0], [-hx, hy, 0]]))
         cone_mesh, self.cone_info = rounded_cone_mesh(spec.cone.base_radius_mm, spec.cone.height_mm,
                                                       spec.cone.tip_rounding_mm)
         self.scene.add_mesh("cone", cone_mesh, spec.cone.rgb, cone_base)
         b = spec.blade
-        self.scene.add_box("blade", [0.5 * b.width_mm, 0.5 * b.thickness_mm, 0.5 * b.height_mm], b.rgb,
-                           [*b.centre_xy_mm, tray_z + 0.5 * b.height_mm],
-                           rotation_about_axis([0, 0, 1], np.deg2rad(b.yaw_deg)))
+        blade_half = np.array([0.5 * b.width_mm, 0.5 * b.thickness_mm, 0.5 * b.height_mm])
+        blade_pose = (np.array([*b.centre_xy_mm, tray_z + 0.5 * b.height_mm]),
+                      rotation_about_axis([0, 0, 1], np.deg2rad(b.yaw_deg)))
+        self.scene.add_box("blade", blade_half, b.rgb, *blade_pose)
         f = spec.forceps
-        self.scene.add_mesh("forceps", forceps_mesh(f.shaft_radius_mm, f.shaft_length_mm, f.taper_length_mm),
-                            f.rgb, self.robot.tip_world())
+        forceps = forceps_mesh(f.shaft_radius_mm, f.shaft_length_mm, f.taper_length_mm)
+        self.scene.add_mesh("forceps", forceps, f.rgb, self.robot.tip_world())
+        if self._planar:
+            shade = np.asarray(t.rgb, float) * (1.0 - spec.render.shadow_darkness)
+            for name, mesh, (pos, rot) in (("cone", cone_mesh, (cone_base, np.eye(3))),
+                                           ("blade", _box_mesh(blade_half), blade_pose),
+                                           ("forceps", forceps, (self.robot.tip_world(), np.eye(3)))):
+                self.scene.add_mesh(f"{name}_shadow", planar_shadow_mesh(mesh, rot, self.light_dir), shade,
+                                    self._shadow_origin(pos), caster=False)
         root = np.random.SeedSequence([0 if seed is None else int(seed), 0xD155])
         self.render_cameras = {name: RenderCamera(cam, blur_sigma, noise_std, seed=child, supersample=supersample)
                                for (name, cam), child in zip(self.cameras.items(), root.spawn(len(self.cameras)))}
         self._cache: dict[str, tuple[tuple, np.ndarray]] = {}
         self.renders = 0          # pybullet renders so far (the cache saves the others)
+
+    def _shadow_origin(self, body_origin_w) -> np.ndarray:
+        """Where a body's planar-shadow mesh goes: its origin projected along the light onto the tray."""
+        return _shadow(np.asarray(body_origin_w, float), self.spec.tray.top_z_mm, self.light_dir)
 
     # -- ground truth ----------------------------------------------------------------------------
     def project(self, camera_name: str) -> dict[str, np.ndarray]:
@@ -279,6 +328,8 @@ class RenderedDissectorWorld(StageWorld):
         if hit is not None and hit[0] == key:
             return hit[1].copy()
         self.scene.set_pose("forceps", tip)
+        if self._planar:
+            self.scene.set_pose("forceps_shadow", self._shadow_origin(tip))
         img = rc.render(self.scene, light_anchor_w=tip)
         self.renders += 1
         self._cache[camera_name] = (key, img)

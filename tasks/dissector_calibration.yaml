@@ -9,7 +9,7 @@ rig: ../rigs/dissector_rendered.yaml
 params:
   speed: 4000                 # servo speed per axis, counts/s (2000 counts = 1 mm)
   tolerance_px: 0.2           # point servo tolerance per camera
-  tray_offset: {x: -8000, y: -22000, z: -2000}   # counts from the blade centre to ~2 mm above a free tray area
+  tray_offset: {x: -6400, y: 5000, z: -1000}   # counts from the blade centre to ~2 mm above a free tray area
 subtrees:
   calibrate_point:
     params: {goal_detector: null, label: null}
@@ -46,4 +46,6 @@ tree:
                 axis: z
                 speed: "${speed}"
                 tolerance_px: "${tolerance_px}"
+                stop_px: 8             # the tip hides its shadow in the last ~4 px: stop short,
+                max_final_move: 2000   # then the learnt Jacobian covers the rest (≤ 1 mm)
             - store_joints: {name: "store tray", label: tray, axes: [z]}

@@ -214,10 +214,10 @@ def test_layout_and_ground_truth(world):
     assert 25.0 <= light_tilt <= 40.0
     side_down = np.degrees(np.arcsin(-w.camera("side").optical_axis_w[2]))
     over_tilt = np.degrees(np.arccos(-w.camera("overhead").optical_axis_w[2]))
-    assert 8.0 <= side_down <= 12.0 and 40.0 <= over_tilt <= 50.0   # steep enough for the tray, flanks of the cone stay straight edges
+    assert 20.0 <= side_down <= 30.0 and 40.0 <= over_tilt <= 50.0   # the shadow a clear patch; cone flanks straight edges
     for cam in w.cameras.values():
         assert 140.0 <= np.linalg.norm(cam.center_w - P["blade_centre"]) <= 160.0
-        assert 20.0 <= cam.height * 150.0 / cam.fy <= 24.0       # mm across the short side at 150 mm
+        assert 13.0 <= cam.height * 150.0 / cam.fy <= 15.0       # mm across the short side at 150 mm
     gt = w.ground_truth()
     assert set(gt) >= {"points", "tray_z_counts", "tray_above_counts", "tray_z_mm", "light_dir", "scene_mm",
                        "tray_approach_counts"}
@@ -292,13 +292,14 @@ def test_side_view_shows_the_tip_shadow_apart_from_the_tip(world):
         pr = w.project(cam)
         gap = np.linalg.norm(pr["tool_tip"] - pr["tool_shadow"])
         shadow = shadow_mask(w, cam, ref[cam])
-        assert nearest(shadow, pr["tool_shadow"]) <= 3.0, cam            # a shadow where it should be
-        assert near(shadow, pr["tool_shadow"], 4.0) >= 3, cam
+        # a shadow where it should be (its last ~0.4 mm is thinner than a pixel at 160×120)
+        assert nearest(shadow, pr["tool_shadow"]) <= 0.5 * w.camera(cam).fx / 150.0, cam
+        assert near(shadow, pr["tool_shadow"], 0.8 * w.camera(cam).fx / 150.0) >= 3, cam
         assert nearest(shadow, pr["tool_tip"]) >= 0.5 * gap, cam         # ... apart from the tip
         if cam == "side":
             assert gap >= 12.0                                          # 3 mm ≈ 15 px at 160×120
-            tray_px = ref[cam][shadow].mean()
-            assert 12.0 < tray_px - w.render(cam)[shadow].astype(float).mean() < 40.0  # TinyRenderer: ≈ 20 levels
+            ratio = w.render(cam)[shadow].astype(float).mean() / ref[cam][shadow].mean()
+            assert ratio == pytest.approx(1.0 - w.spec.render.shadow_darkness, abs=0.05)  # planar shadow
 
 
 def test_shadow_converges_onto_the_tip_as_it_descends(world):
@@ -322,11 +323,11 @@ def test_shadow_converges_onto_the_tip_as_it_descends(world):
 def test_camera_perturb_moves_image_and_projection_together():
     w = dissector_world(image_size=SIZE)
     before_img, before = w.render("side"), w.project("side")
-    w.cameras["side"].perturb(2.0, axis_cam=(0.0, 1.0, 0.0), translation_w=(0.5, 0.0, 0.0))
+    w.cameras["side"].perturb(1.0, axis_cam=(0.0, 1.0, 0.0), translation_w=(0.25, 0.0, 0.0))
     after_img, after = w.render("side"), w.project("side")           # same frame: the pose is in the cache key
     shift_gt = after["cone_vertex"] - before["cone_vertex"]
     shift_img = centroid(yellow(after_img).astype(float)) - centroid(yellow(before_img).astype(float))
-    assert np.linalg.norm(shift_gt) > 20.0
+    assert np.linalg.norm(shift_gt) > 15.0
     np.testing.assert_allclose(shift_img, shift_gt, atol=0.5)
     np.testing.assert_allclose(after["blade_centre"] - before["blade_centre"], shift_gt, atol=1.0)
     w.close()

@@ -1,9 +1,10 @@
 """OpenCV detectors (uibvs_plugins.vision) on rendered dissector frames (pybullet TinyRenderer),
 against the scene's projected ground truth.
 
-The renderer samples each pixel at its centre (no anti-aliasing), shades the cone, blade and
-forceps (one side lit, one dark) and casts shadow-map shadows only ~13 % darker than the lit
-tray, so these frames are harder than the synthetic ones of test_vision_detectors.py. Bounds
+The renderer samples each pixel at its centre (no anti-aliasing) and shades the cone, blade and
+forceps (one side lit, one dark); shadows on the tray are exact planar projections, half as
+bright as the lit tray. Noise and blur are on, so these frames are harder than the synthetic
+ones of test_vision_detectors.py. Bounds
 carry a margin over what benchmarks/detectors.py measures (see its output in the detector docs).
 """
 from __future__ import annotations
@@ -16,10 +17,10 @@ from uibvs_plugins.vision import BladeCentre, ConeVertex, TaperTip
 from uibvs_sim.dissector import dissector_world
 
 SIZE = (320, 240)
-# (goal, tip offset from the goal in mm): 1–3 mm around/above the goals; over the tray 1.5–2.5 mm up
-# (closer to the tray the rendered shadow's tip is cut short by the shadow map, see the shadow test)
-TIPS = [("cone_vertex", (1.2, -0.8, 1.5)), ("cone_vertex", (-1.0, 1.5, 0.8)),
-        ("blade_centre", (-1.0, -1.2, 1.0)), ("blade_centre", (0.8, 0.6, 2.0)),
+# (goal, tip offset from the goal in mm): up to ~1 mm around/above the goals, where the servo ends
+# its approach; over the tray 1.5–2.5 mm up (the shadow servo's start)
+TIPS = [("cone_vertex", (0.6, -0.4, 0.8)), ("cone_vertex", (-0.5, 0.7, 0.4)),
+        ("blade_centre", (-0.5, 0.6, 0.5)), ("blade_centre", (0.4, 0.3, 1.0)),
         ("tray_point", (0.3, -0.4, 1.5)), ("tray_point", (-0.5, 0.2, 2.5))]
 
 
@@ -64,7 +65,10 @@ def test_cone_vertex_on_rendered_frames(frames):
 
 
 def test_forceps_tip_on_rendered_frames(frames):
-    e = _errors(frames, TaperTip({}), "tool_tip")
+    """Both views at the cone and the blade; over the tray only the side view (the shadow servo's
+    camera: overhead, the tip stands in the blade's shadow there)."""
+    e = np.concatenate([_errors(frames, TaperTip({}), "tool_tip", goals=("cone_vertex", "blade_centre")),
+                        _errors(frames, TaperTip({}), "tool_tip", views=("side",), goals=("tray_point",))])
     assert np.median(e) < 0.45 and e.max() < 1.3
 
 
@@ -74,11 +78,9 @@ def test_blade_top_edge_middle_on_rendered_frames(frames):
 
 
 def test_shadow_tip_on_rendered_frames(frames):
-    """Side view, tip 1.5–2.5 mm above the tray. The rendered shadow itself lies ~0.7 px off the
-    geometric one (shadow-map sampling) and, within ~1 mm of contact, loses its thin tip to the
-    shadow map's depth margin, so this bound is looser than the others."""
+    """Side view, tip 1.5–2.5 mm above the tray (planar shadows: the rendered shadow is exact)."""
     e = _errors(frames, TaperTip({"mode": "shadow"}), "tool_shadow", views=("side",), goals=("tray_point",))
-    assert np.median(e) < 1.3 and e.max() < 2.5
+    assert np.median(e) < 0.8 and e.max() < 1.5
 
 
 def test_targets_out_of_view_are_not_found():

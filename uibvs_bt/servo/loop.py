@@ -42,12 +42,15 @@ class ServoLoop:
     `goal` is f*; `probe_steps` the central-difference step per axis. On STALLED or DIVERGED the
     loop probes J again from where the robot is, up to `max_reinits` times, before giving up.
     Probes wait until the robot reports it has settled, plus `probe_settle_ticks` frames (for
-    camera latency), before reading the features.
+    camera latency), before reading the features. With `coast_when_lost`, a tick whose features
+    are incomplete (at most the controller's `lost_ticks` in a row) repeats the last servo step
+    instead of stopping: a feature that vanishes while passing an occluder's edge comes back,
+    whereas a robot frozen where a camera cannot see the feature stays blind.
     """
 
     def __init__(self, goal, estimator: JacobianEstimator, config: ControllerConfig,
                  probe_steps, min_feature_change: float = 1.0, max_reinits: int = 2,
-                 J0=None, probe_settle_ticks: int = 1):
+                 J0=None, probe_settle_ticks: int = 1, coast_when_lost: bool = False):
         self.goal = as_vector("goal", goal)
         self.estimator = estimator
         self.controller = ServoController(config)
@@ -67,6 +70,8 @@ class ServoLoop:
         self._probe: CentralDifferenceProbe | None = None
         self._probe_wait = 0
         self._prev: tuple[np.ndarray, np.ndarray] | None = None
+        self.coast_when_lost = bool(coast_when_lost)
+        self._last_step: np.ndarray | None = None
         if J0 is not None:
             self.estimator.reset(J0, self.probe_steps)
             self.phase = Phase.SERVOING
@@ -133,11 +138,9 @@ class ServoLoop:
     # -- servoing --------------------------------------------------------------------------
     def _servo_tick(self, r: np.ndarray, features: Features) -> LoopTick:
         if features.complete:
-            if self._prev is not None:
+            if self._prev is not None:              # (across a gap of lost ticks too: still a secant)
                 self.estimator.update(r - self._prev[0], features.values - self._prev[1])
             self._prev = (r, features.values)
-        else:
-            self._prev = None
         step = self.controller.step(features, self.goal, self.estimator.J)
         outcome = step.outcome
         if outcome in (Outcome.STALLED, Outcome.DIVERGED) and self.reinits < self.max_reinits:
@@ -147,9 +150,16 @@ class ServoLoop:
             tick.reason = f"{outcome.value}: re-initialising J ({self.reinits}/{self.max_reinits})"
             tick.group_errors = step.group_errors
             return tick
-        target = r + step.step if outcome is Outcome.RUNNING and features.complete else None
+        target = None
+        if outcome is Outcome.RUNNING and features.complete:
+            target = r + step.step
+            self._last_step = step.step
+        elif outcome is Outcome.RUNNING and self.coast_when_lost and self._last_step is not None:
+            target = r + self._last_step
         reason = "" if outcome is Outcome.RUNNING else outcome.value
         if not features.complete:
             reason = f"feature not seen by {', '.join(features.missing)}"
+            if target is not None:
+                reason += " (coasting)"
         return LoopTick(outcome, Phase.SERVOING, target, step.group_errors, self.reinits,
                         reason, step)

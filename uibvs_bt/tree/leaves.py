@@ -277,6 +277,8 @@ class _Servo(Leaf):
         max_reinits: int = Field(2, ge=0, description="Jacobian re-initialisations on stall/divergence")
         max_ticks: int = Field(3000, ge=1, description="tick budget")
         lost_ticks: int = Field(3, ge=0, description="ticks a feature may be missing before failing")
+        coast_when_lost: bool = Field(True, description="while a feature is missing (≤ lost_ticks), repeat "
+                                                        "the last step rather than stop where it is unseen")
         goal_detector: OptionalRole("detectors") = Field(
             None, description="re-detect the goal with this detector while servoing, so the goal "
                               "follows a camera that was moved (default: the goal key stays fixed)")
@@ -315,7 +317,7 @@ class _Servo(Leaf):
         estimator = make_estimator(p.estimator, min_feature_step=self.min_feature_step())
         self._loop = ServoLoop(goal_vec, estimator, config, probe_steps=steps,
                                min_feature_change=self.min_feature_change(), max_reinits=p.max_reinits,
-                               J0=J0)
+                               J0=J0, coast_when_lost=p.coast_when_lost)
         self._full0 = self.ctx.robot.coordinates().copy()
         self._settling = False
         self._final: Outcome | None = None
@@ -339,6 +341,11 @@ class _Servo(Leaf):
 
     def report_error(self, worst: float) -> None:
         self.ctx.telemetry.error_px = worst
+
+    def final_move(self, r: np.ndarray, features: Features) -> np.ndarray | str | None:
+        """Robot target to move to after converging, None to stay, or why the move is refused
+        (for subclasses that stop short of the goal)."""
+        return None
 
     def min_feature_change(self) -> float:
         return 1.0
@@ -366,6 +373,13 @@ class _Servo(Leaf):
             self._final = tick.outcome
             robot.stop()
             self._settling = True
+            finish = self.final_move(r, f)
+            if isinstance(finish, str):
+                return self.fail(finish)
+            if finish is not None:
+                robot.command(finish)
+                tel.target = finish
+                return self.running("converged: final move")
             return self.running("converged: settling")
         if tick.outcome.finished:
             detail = tick.reason if tick.reason and tick.reason != tick.outcome.value else ""
@@ -429,7 +443,13 @@ class OrientationServo(_Servo):
 
 
 class ShadowServo(_Servo):
-    """1-DoF servo of the tip-to-shadow pixel distance in one camera down to zero (tray surface)."""
+    """1-DoF servo of the tip-to-shadow pixel distance in one camera down to zero (tray surface).
+
+    In the last pixels the tip hides its own shadow, so the servo can stop `stop_px` short and
+    cover the rest in one move: to where the straight line fitted to every (axis, distance) pair
+    measured on the way down reaches zero. The distance is linear in height, and a fit over the
+    whole descent averages out the detector noise that a Jacobian from a few small steps keeps.
+    """
 
     class Params(LeafParams):
         tool: Role("detectors") = Field(description="detector role of the tool tip")
@@ -439,7 +459,14 @@ class ShadowServo(_Servo):
         probe_step: Optional[float] = Field(None, gt=0, description="probe step (robot units); start "
                                                                     "at least this far from the surface")
         speed: Optional[float] = Field(None, gt=0, description="max speed, robot units/s")
-        tolerance_px: float = Field(0.5, gt=0, description="tip-to-shadow distance to stop at (px)")
+        tolerance_px: float = Field(0.5, gt=0, description="tolerance on the tip-to-shadow distance (px)")
+        stop_px: float = Field(0.0, ge=0, description="servo the distance down to this (px), then move "
+                                                      "open-loop to where a line fitted to the distances "
+                                                      "measured on the way down reaches zero; > 0 where "
+                                                      "the shadow vanishes under the tip before they meet")
+        max_final_move: Optional[float] = Field(None, gt=0, description="refuse a final move longer than "
+                                                                        "this (robot units; default: no "
+                                                                        "limit)")
         settle_ticks: int = Field(3, ge=1, description="ticks the distance must stay in tolerance")
         gain: float = Field(0.5, gt=0, le=1, description="gain (≤ 1 so the tip never overshoots)")
         max_reinits: int = Field(1, ge=0, description="Jacobian re-initialisations on stall")
@@ -453,15 +480,40 @@ class ShadowServo(_Servo):
         def observe(self) -> Features:
             t = self.ctx.detect(self.tool, self.camera)[0]
             s = self.ctx.detect(self.shadow, self.camera)[0]
-            return distance_feature(t.points[0] if t.found else None,
-                                    s.points[0] if s.found else None, name=self.camera[0])
+            f = distance_feature(t.points[0] if t.found else None,
+                                 s.points[0] if s.found else None, name=self.camera[0])
+            if f.complete:
+                self.seen.append((float(self.ctx.robot.coordinates()[self.axis]), float(f.values[0])))
+            return f
 
         def goal_vector(self, size):
-            return np.zeros(size)
+            return np.full(size, self.stop_px)
 
     def make_source(self, goal):
         p = self.params
-        return self._Source(self.ctx, p.tool, p.shadow, p.camera)
+        source = self._Source(self.ctx, p.tool, p.shadow, p.camera)
+        source.stop_px, source.axis, source.seen = p.stop_px, self._axes[0], []   # seen: (axis, distance px)
+        return source
+
+    def final_move(self, r: np.ndarray, features: Features) -> np.ndarray | str | None:
+        p = self.params
+        if p.stop_px <= 0:
+            return None
+        pts = np.array(self._source.seen)
+        if len(pts) < 5 or np.ptp(pts[:, 1]) < p.stop_px:
+            return (f"final move: the descent measured too little ({len(pts)} distances spanning "
+                    f"{np.ptp(pts[:, 1]) if len(pts) else 0:.1f} px) to extrapolate to zero; start higher")
+        slope, offset = np.polyfit(pts[:, 0], pts[:, 1], 1)
+        rms = float(np.sqrt(np.mean((np.polyval([slope, offset], pts[:, 0]) - pts[:, 1]) ** 2)))
+        if rms > max(1.0, 0.1 * p.stop_px):
+            return f"final move: the distance is not linear on the way down (line fit rms {rms:.2f} px)"
+        target = r.copy()
+        target[self._axes[0]] = -offset / slope
+        move = target[self._axes[0]] - r[self._axes[0]]
+        limit = p.max_final_move if p.max_final_move is not None else np.inf
+        if abs(move) > limit:
+            return f"final move {move:.4g} exceeds max_final_move={limit:g} (distance {features.values[0]:.2f} px)"
+        return target
 
     def initialise(self) -> None:
         p = self.params
@@ -474,7 +526,7 @@ class ShadowServo(_Servo):
                                   tolerance=p.tolerance_px, gain=p.gain,
                                   settle_ticks=p.settle_ticks, max_ticks=p.max_ticks,
                                   lost_ticks=p.lost_ticks)
-        self._loop = ServoLoop(np.zeros(1), BroydenEstimator(), config, probe_steps=step,
+        self._loop = ServoLoop(np.full(1, p.stop_px), BroydenEstimator(), config, probe_steps=step,
                                min_feature_change=0.5, max_reinits=p.max_reinits)
         self._settling = False
 
