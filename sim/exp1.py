@@ -7,7 +7,9 @@ Writes into OUT: `table.md` (mean and std of the error per point and speed, in m
 axis and as a distance), `results.yaml` (every run), `scatter_<point>.png` (final positions on the
 XY/YZ/XZ planes relative to ground truth), `trajectory.png` and `blade_velocity.png` (from the
 first run), and one run folder per run under `runs/`. `--bump` rotates the side camera by 3°
-about its centre in the middle of the blade approach (the paper's robustness claim).
+about its centre in the middle of the blade approach (the paper's robustness claim): about its
+optical axis by default (`--bump-axis roll`); at this magnification a 3° pan or tilt moves the
+whole view ~135 px and the goal out of the image.
 """
 from __future__ import annotations
 
@@ -46,8 +48,12 @@ class CalibrationRun:
     bumped: bool = False
 
 
-def _bump_hook(camera: str, degrees: float, leaf_name: str, after_ticks: int = 20):
-    """on_tick hook: rotate `camera` about its centre once, `after_ticks` into leaf `leaf_name`."""
+BUMP_AXES = {"roll": (0.0, 0.0, 1.0), "pan": (0.0, 1.0, 0.0), "tilt": (1.0, 0.0, 0.0)}   # camera frame
+
+
+def _bump_hook(camera: str, degrees: float, leaf_name: str, after_ticks: int = 20, axis: str = "roll"):
+    """on_tick hook: rotate `camera` about its centre once (about its optical axis for `roll`),
+    `after_ticks` into leaf `leaf_name`."""
     state = {"ticks": 0, "done": False}
 
     def hook(tick, ctx):
@@ -55,20 +61,20 @@ def _bump_hook(camera: str, degrees: float, leaf_name: str, after_ticks: int = 2
             return
         state["ticks"] += 1
         if state["ticks"] == after_ticks:
-            ctx.rig.robot.world.cameras[camera].perturb(degrees, axis_cam=(0.0, 1.0, 0.0))
+            ctx.rig.robot.world.cameras[camera].perturb(degrees, axis_cam=BUMP_AXES[axis])
             state["done"] = True
     hook.state = state
     return hook
 
 
 def calibrate_once(task_file: Path, rig_file: Path, seed: int, speed_mm_s: float, out: Path,
-                   bump: bool = False, extra_rig: dict | None = None) -> CalibrationRun:
+                   bump: bool = False, extra_rig: dict | None = None, bump_axis: str = "roll") -> CalibrationRun:
     reg = default_registry()
     counts_s = speed_mm_s * COUNTS_PER_MM
     rig_over = {"robot.params.speed_counts_s": counts_s, **(extra_rig or {})}
     rig = load_rig(rig_file, reg, rig_over)
     task = load_task(task_file, reg, rig.roles(), {"speed": counts_s})
-    hook = _bump_hook("side", 3.0, "servo blade") if bump else None
+    hook = _bump_hook("side", 3.0, "servo blade", axis=bump_axis) if bump else None
     t0 = time.perf_counter()
     result = run_task(task, rig, reg, out=out, seed=seed, progress=None, on_tick=hook)
     wall = time.perf_counter() - t0
@@ -182,6 +188,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--rig", type=Path, default=DEFAULT_RIG)
     ap.add_argument("--out", type=Path, default=Path("results/exp1"))
     ap.add_argument("--bump", action="store_true", help="rotate the side camera 3° during the blade approach")
+    ap.add_argument("--bump-axis", choices=sorted(BUMP_AXES), default="roll",
+                    help="camera axis of the bump: roll (optical axis, default), pan or tilt; at the "
+                         "scene's magnification a 3° pan or tilt moves the image ~135 px, out of view")
     ap.add_argument("--set", action="append", default=[], metavar="rig.PATH=VALUE",
                     help="extra rig value, e.g. rig.robot.params.image_size=[640,480]")
     args = ap.parse_args(argv)
@@ -194,7 +203,7 @@ def main(argv: list[str] | None = None) -> int:
     for v in args.speeds:
         for i in range(args.runs):
             seed = 1000 * int(round(v * 10)) + i
-            run = calibrate_once(args.task, args.rig, seed, v, args.out / "runs", args.bump, extra)
+            run = calibrate_once(args.task, args.rig, seed, v, args.out / "runs", args.bump, extra, args.bump_axis)
             runs.append(run)
             worst = max((np.sqrt(np.nansum(np.square(e))) for e in run.errors_mm.values()), default=np.nan)
             print(f"speed {v:g} mm/s run {i + 1}/{args.runs}: {run.status} in {run.wall_s:.1f} s wall, "

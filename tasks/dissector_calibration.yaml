@@ -9,6 +9,7 @@ rig: ../rigs/dissector_rendered.yaml
 params:
   speed: 4000                 # servo speed per axis, counts/s (2000 counts = 1 mm)
   tolerance_px: 0.2           # point servo tolerance per camera
+  lost_ticks: 30              # frames a servo may coast on its last step while a feature is unseen
   tray_offset: {x: -6400, y: 5000, z: -1000}   # counts from the blade centre to ~2 mm above a free tray area
 subtrees:
   calibrate_point:
@@ -27,6 +28,7 @@ subtrees:
               tolerance_px: "${tolerance_px}"
               speed: "${speed}"
               goal_detector: "${goal_detector}"     # the goal follows a camera that is bumped
+              lost_ticks: "${lost_ticks}"
           - store_joints: {name: "store ${label}", label: "${label}", output: "{${label}_joints}"}
 tree:
   sequence:
@@ -45,7 +47,8 @@ tree:
                 camera: side
                 axis: z
                 speed: "${speed}"
-                tolerance_px: "${tolerance_px}"
+                tolerance_px: 1.0      # where it stops short does not matter: the line fit decides
+                probe_step: 1000       # ±0.5 mm: a probe well above the detectors' noise
                 stop_px: 8             # the tip hides its shadow in the last ~4 px: stop short,
-                max_final_move: 2000   # then the learnt Jacobian covers the rest (≤ 1 mm)
+                max_final_move: 2000   # then a line fitted to the descent covers the rest (≤ 1 mm)
             - store_joints: {name: "store tray", label: tray, axes: [z]}

@@ -1,24 +1,20 @@
 """EXP-1 end to end in the rendered dissector scene (pybullet frames, shadows): the full
-self-calibration task — cone vertex, blade, 1-DoF shadow servo to the tray — checked against ground
-truth; and the Table I arithmetic.
-
-The run here uses rigs/dissector_rendered_truth.yaml, whose detectors report the simulation's
-ground-truth projections: it measures the task, servo and scene, not the OpenCV detectors (those
-are measured on rendered frames in tests/test_vision_rendered.py)."""
+self-calibration task — cone vertex, blade, 1-DoF shadow servo to the tray — on the default rig
+(OpenCV detectors on the rendered 320×240 images), checked against ground truth; and the Table I
+arithmetic."""
 import numpy as np
 import pytest
 import yaml
 
-from uibvs_sim.exp1 import DEFAULT_TASK, ROOT, CalibrationRun, calibrate_once, table_markdown
+from uibvs_sim.exp1 import DEFAULT_RIG, DEFAULT_TASK, CalibrationRun, calibrate_once, table_markdown
 
 COUNTS_PER_MM = 2000.0
-TRUTH_RIG = ROOT / "rigs" / "dissector_rendered_truth.yaml"
 
 
 @pytest.fixture(scope="module")
 def rendered_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("exp1")
-    return calibrate_once(DEFAULT_TASK, TRUTH_RIG, seed=3, speed_mm_s=2.0, out=out)
+    return calibrate_once(DEFAULT_TASK, DEFAULT_RIG, seed=3, speed_mm_s=2.0, out=out)
 
 
 def test_full_rendered_calibration_matches_ground_truth(rendered_run):
@@ -28,8 +24,8 @@ def test_full_rendered_calibration_matches_ground_truth(rendered_run):
     for label, err in run.errors_mm.items():
         dist = float(np.sqrt(np.nansum(np.square(err))))
         print(f"\n{label}: error {dist * 1000:.1f} µm ({err})")
-        # 320×240 over a ~22 mm field: 1 px ≈ 0.09 mm; the 0.2 px tolerance spans ≈ 0.02 mm
-        assert dist < 0.03, (label, err)
+        # 320×240 over a 14 mm field: 1 px ≈ 0.06 mm; the issue's target is a mean ≤ 0.05 mm
+        assert dist < 0.05, (label, err)
     stored = yaml.safe_load(open(f"{run.run_dir}/result.yaml"))["stored"]
     assert stored["home"]["units"]["x"] == "counts"
     assert stored["home"]["converted"]["units"]["x"] == "mm"

@@ -164,6 +164,40 @@ tree:
     assert abs(z - truth["tray_z_counts"]) < 40, (z, truth["tray_z_counts"])
 
 
+def _tray_task(tmp_path, servo: str):
+    from uibvs_sim.world import stage_world
+    truth = stage_world(seed=4).ground_truth()
+    above = truth["tray_above_counts"]["values"]
+    task = tmp_path / "tray.yaml"
+    task.write_text(f"""
+task: tray_surface
+tree:
+  sequence:
+    children:
+      - move_to: {{target: {{x: {above['x']}, y: {above['y']}, z: {above['z']}}}}}
+      - shadow_servo: {{tool: forceps_tip, shadow: tip_shadow, camera: side, axis: z, {servo}}}
+      - store_joints: {{label: tray, axes: [z]}}
+""")
+    return task, truth
+
+
+def test_shadow_servo_stops_short_and_extrapolates_to_the_tray(tmp_path):
+    """stop_px: servo down to 8 px, then one move to where the line fitted to the descent's
+    distances reaches zero; ends as close to the tray as servoing all the way."""
+    task, truth = _tray_task(tmp_path, "tolerance_px: 0.2, stop_px: 8")
+    result, world = run(task, seed=4, tmp=tmp_path)
+    assert result.status == "succeeded", result.reason
+    assert abs(result.stored["tray"]["values"]["z"] - truth["tray_z_counts"]) < 40
+
+
+def test_shadow_servo_refuses_a_final_move_beyond_its_limit(tmp_path):
+    task, truth = _tray_task(tmp_path, "tolerance_px: 0.2, stop_px: 8, max_final_move: 10")
+    result, world = run(task, seed=4, tmp=tmp_path)
+    assert result.status == "failed"
+    assert "exceeds max_final_move=10" in result.reason
+    assert "tray" not in result.stored
+
+
 def test_timeout_halts_the_servo_and_stops_the_robot(tmp_path):
     """A timeout decorator (rig clock) halts a running servo; the halted leaf stops the robot."""
     task = tmp_path / "timeout.yaml"

@@ -293,6 +293,32 @@ def test_lost_step_never_moves():
     assert np.array_equal(step.step, [0, 0])
 
 
+def _servoing_loop(coast: bool) -> ServoLoop:
+    loop = ServoLoop([0.0, 0.0], BroydenEstimator(), config(lost_ticks=2, gain=1.0, max_step=[1.0, 1.0]),
+                     probe_steps=[1.0, 1.0], J0=np.eye(2), coast_when_lost=coast)
+    first = loop.tick(np.zeros(2), point_features([(5.0, 0.0)]))
+    assert first.outcome is Outcome.RUNNING and np.allclose(first.target, [-1.0, 0.0])
+    return loop
+
+
+def test_loop_coasts_through_lost_ticks_then_reports_lost():
+    """With coast_when_lost, a missing feature repeats the last step (≤ lost_ticks), then LOST."""
+    loop = _servoing_loop(coast=True)
+    r = np.array([-1.0, 0.0])
+    for _ in range(2):
+        t = loop.tick(r, point_features([None]))
+        assert t.outcome is Outcome.RUNNING and np.allclose(t.target, r + [-1.0, 0.0])
+        assert "coasting" in t.reason
+        r = t.target
+    assert loop.tick(r, point_features([None])).outcome is Outcome.LOST
+
+
+def test_loop_without_coasting_holds_while_lost():
+    loop = _servoing_loop(coast=False)
+    t = loop.tick(np.array([-1.0, 0.0]), point_features([None]))
+    assert t.outcome is Outcome.RUNNING and t.target is None and "coasting" not in t.reason
+
+
 def test_adaptive_gain_shape():
     g = AdaptiveGain(at_zero=1.0, at_infinity=0.2, slope=0.1)
     assert np.isclose(g(0), 1.0) and g(1e6) == pytest.approx(0.2) and g(5) < g(1)

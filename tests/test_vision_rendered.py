@@ -126,3 +126,22 @@ def test_blade_hidden_end_is_not_found():
         assert "side" in d.reason and "hidden" in d.reason
     finally:
         world.close()
+
+
+def test_shadow_tip_hidden_under_the_tool_is_not_found():
+    """Within ~0.2 mm of contact the forceps hides its shadow's tip in the side view: the shadow
+    is reported not found — its far (flat) end must not pass for the tip. Higher up it is found."""
+    world = dissector_world(seed=3, image_size=SIZE)
+    try:
+        tray = world.points["tray_point"]
+        det = TaperTip({"mode": "shadow"})
+        _move(world, tray + [0.0, 0.0, 0.05])
+        fr = Frame("side", 0, 0.0, world.render("side"), world.project("side"))
+        d = det.detect(fr)
+        assert not d.found and "hidden" in d.reason, (d.points, d.reason)
+        _move(world, tray + [0.0, 0.0, 1.0])
+        fr = Frame("side", 1, 0.0, world.render("side"), world.project("side"))
+        d = det.detect(fr)
+        assert d.found and np.linalg.norm(d.points[0] - fr.projections["tool_shadow"]) < 1.0
+    finally:
+        world.close()

@@ -526,7 +526,10 @@ class ShadowServo(_Servo):
                                   tolerance=p.tolerance_px, gain=p.gain,
                                   settle_ticks=p.settle_ticks, max_ticks=p.max_ticks,
                                   lost_ticks=p.lost_ticks)
-        self._loop = ServoLoop(np.full(1, p.stop_px), BroydenEstimator(), config, probe_steps=step,
+        # Skip J updates for steps predicted to change the distance by < 1 px: at slow speeds one
+        # step is below the detectors' noise, and such secants flip J's sign (the servo stalls).
+        self._loop = ServoLoop(np.full(1, p.stop_px), BroydenEstimator(min_feature_step=1.0), config,
+                               probe_steps=step,
                                min_feature_change=0.5, max_reinits=p.max_reinits)
         self._settling = False
 
