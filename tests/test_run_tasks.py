@@ -141,29 +141,6 @@ def test_sigint_stops_robot_and_keeps_records(tmp_path):
     assert len((run_dir / "ticks.csv").read_text().splitlines()) > 10
 
 
-def test_shadow_servo_finds_the_tray_surface(tmp_path):
-    """1-DoF servo on the tip-to-shadow distance in the side view stops at the tray (projective)."""
-    from uibvs_sim.world import stage_world
-    truth = stage_world(seed=4).ground_truth()
-    above = truth["tray_above_counts"]["values"]
-    task = tmp_path / "tray.yaml"
-    task.write_text(f"""
-task: tray_surface
-tree:
-  sequence:
-    children:
-      - move_to: {{target: {{x: {above['x']}, y: {above['y']}, z: {above['z']}}}}}
-      - shadow_servo: {{tool: forceps_tip, shadow: tip_shadow, camera: side, axis: z, tolerance_px: 0.2}}
-      - store_joints: {{label: tray, axes: [z]}}
-""")
-    result, world = run(task, seed=4, tmp=tmp_path)
-    assert result.status == "succeeded", result.reason
-    z = result.stored["tray"]["values"]["z"]
-    assert result.stored["tray"]["units"] == {"z": "counts"}
-    # 0.2 px in the side view at ~150 mm ≈ 10 µm ≈ 20 counts
-    assert abs(z - truth["tray_z_counts"]) < 40, (z, truth["tray_z_counts"])
-
-
 def _tray_task(tmp_path, servo: str):
     from uibvs_sim.world import stage_world
     truth = stage_world(seed=4).ground_truth()
@@ -179,6 +156,17 @@ tree:
       - store_joints: {{label: tray, axes: [z]}}
 """)
     return task, truth
+
+
+def test_shadow_servo_finds_the_tray_surface(tmp_path):
+    """1-DoF servo on the tip-to-shadow distance in the side view stops at the tray (projective)."""
+    task, truth = _tray_task(tmp_path, "tolerance_px: 0.2")
+    result, world = run(task, seed=4, tmp=tmp_path)
+    assert result.status == "succeeded", result.reason
+    z = result.stored["tray"]["values"]["z"]
+    assert result.stored["tray"]["units"] == {"z": "counts"}
+    # 0.2 px in the side view at ~150 mm ≈ 10 µm ≈ 20 counts
+    assert abs(z - truth["tray_z_counts"]) < 40, (z, truth["tray_z_counts"])
 
 
 def test_shadow_servo_stops_short_and_extrapolates_to_the_tray(tmp_path):
