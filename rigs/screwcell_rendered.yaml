@@ -1,0 +1,27 @@
+rig: screwcell_rendered
+description: >
+  Rendered (pybullet TinyRenderer, shadows) UR10 screwdriving cell (EXP-2) with image-processing
+  detectors: the same robot, cameras and detector names as rigs/screwcell_rendered_truth.yaml, but
+  every feature is measured on the rendered images (plugins/vision_screw.py) — the screwdriver's tip
+  (taper on the shaft axis), its shaft direction (marker band and shaft, angle from the tip side up
+  the tool) and each screw's head point and axis (head-and-shank silhouette model, angle from the
+  shank to the head). Which screw is which is given per camera as its head's approximate image
+  position (fractions of the image width and height, any resolution) for the scene's cameras at
+  90 degrees; at another camera_angle_deg update the `near` positions. Screw axes are limited by
+  the pixel grid (a 4 px wide shank at 320x240): use image_size [640, 480] for the best screw angles.
+frame_rate_hz: 30
+robot:
+  plugin: rendered_ur10
+  params: {image_size: [320, 240], camera_angle_deg: 90, noise_std: 0.0, blur_sigma: 0.0}
+cameras:
+  overhead: {plugin: rendered}
+  side: {plugin: rendered}
+detectors:
+  tool_tip: {plugin: screwdriver_tip}
+  tool_axis: {plugin: shaft_axis}
+  screw1_head: {plugin: screw_head, params: {near: {overhead: [0.50, 0.54], side: [0.32, 0.69]}}}
+  screw1_axis: {plugin: screw_axis, params: {near: {overhead: [0.50, 0.54], side: [0.32, 0.69]}}}
+  screw2_head: {plugin: screw_head, params: {near: {overhead: [0.52, 0.76], side: [0.63, 0.63]}}}
+  screw2_axis: {plugin: screw_axis, params: {near: {overhead: [0.52, 0.76], side: [0.63, 0.63]}}}
+  screw3_head: {plugin: screw_head, params: {near: {overhead: [0.32, 0.65], side: [0.55, 0.79]}}}
+  screw3_axis: {plugin: screw_axis, params: {near: {overhead: [0.32, 0.65], side: [0.55, 0.79]}}}
