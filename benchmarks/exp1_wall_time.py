@@ -30,7 +30,7 @@ def main() -> None:
             import yaml
             sim_s = yaml.safe_load((Path(run.run_dir) / "result.yaml").read_text())["summary"]["sim_time_s"]
             print(f"{size:>9} {run.status:>10} {run.wall_s:>8.1f} {sim_s:>7.1f} {run.ticks:>6} "
-                  f"{1000 * run.wall_s / run.ticks:>8.1f} {worst:>12.4f}")
+                  f"{1000 * run.wall_s / run.ticks:>8.1f} {worst:>12.4f}" + (f"  ({run.reason})" if run.reason else ""))
 
 
 if __name__ == "__main__":
