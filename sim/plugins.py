@@ -7,14 +7,14 @@ is itself the robot / camera / detector.
 """
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, PositiveInt
 
 from uibvs_bt.interfaces import Detection, Frame, RigContext
 
-from .world import ProjectiveCamera, ProjectiveWorld, SimClock, stage_world, ur10_world
+from .world import ProjectiveCamera, ProjectiveWorld, SimClock, stage_world
 
 
 def _params(cls, params):
@@ -116,20 +116,37 @@ class ProjectiveUR10Robot(_WorldRobot):
         tool_accel_limits: list[float] | None = Field(
             None, min_length=5, max_length=5, description="[x, y, z, alpha, beta] acceleration limits "
                                                           "(mm/s², deg/s²); None keeps the arm's defaults")
+        spin_drive: Literal["bit", "wrist"] = Field(
+            "bit", description="what turns the screwdriver: a motorised bit (no end stop, as in the rendered "
+                               "cell) or wrist 3 (within its ±360° joint limit)")
 
     def __init__(self, params=None, context: RigContext | None = None):
+        from .screwcell import screwdriving_world   # screwcell imports this module
+
         p = _params(type(self), params)
         context = RigContext() if context is None else context
         arm_kw = {k: getattr(p, k) for k in ("tool_speed_limits", "tool_accel_limits") if getattr(p, k) is not None}
-        world = ur10_world(seed=_seed(p.seed, context), noise_px=p.noise_px, camera_angle_deg=p.camera_angle_deg,
-                           image_size=tuple(p.image_size), **arm_kw)
+        world = screwdriving_world(seed=_seed(p.seed, context), noise_px=p.noise_px,
+                                   camera_angle_deg=p.camera_angle_deg, image_size=tuple(p.image_size),
+                                   spin_drive=p.spin_drive, **arm_kw)
         self._install(world, context, p.frame_rate_hz, p.realtime_factor)
 
+    # The world owns the screwdriver's rotation and the screw model (as in `rendered_ur10`).
+    def stop(self) -> None:
+        self.world.stop()
+
+    def is_settled(self) -> bool:
+        return self.world.is_settled()
+
     def spin(self, rate_deg_s: float) -> None:
-        self._robot.spin(rate_deg_s)
+        self.world.spin(rate_deg_s)
 
     def spin_angle_deg(self) -> float:
-        return self._robot.spin_angle_deg()
+        return self.world.spin_angle_deg()
+
+    def spin_refusal(self) -> str:
+        """Why turning the screwdriver now drives no screw ("" when the bit is seated on one)."""
+        return self.world.spin_refusal()
 
 
 class ProjectiveCameraPlugin(ProjectiveCamera):

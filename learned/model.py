@@ -1,0 +1,323 @@
+"""Coarse-to-fine heatmap keypoint CNN (torch, CPU) with sub-pixel soft-argmax and a confidence
+per keypoint, and the weight-file format.
+
+Why two stages: sub-pixel accuracy needs full-resolution pixels, but a full-resolution network
+over the whole 320×240 image costs ~20× a crop, far too slow to train on two CPU cores in
+minutes. So `coarse` sees the image at half resolution (160×120) with a receptive field larger
+than the image and puts each keypoint within a few pixels (heatmap stride 8 px); `fine` sees a
+96×96 full-resolution crop centred on that estimate and refines it (heatmap stride 2 px). 96 px
+covers the blade's ends (the top edge's middle is defined by both) with room for the coarse
+error; the fine stage is trained on crops centred on the truth plus a random offset of up to
+`CROP_JITTER_PX`, i.e. on the coarse stage's error distribution with margin, and on crops with
+nothing in them, so it also rejects false coarse hits. A second fine pass re-centres the crop.
+
+Each stage outputs, per keypoint, heatmap logits → softmax → expected pixel (soft-argmax; the
+heatmap cell (i, j) is at input pixel stride·(i, j) + (stride − 1)/2, pixel centres at integers as
+everywhere in uibvs) and a presence logit (max over a presence map). Training (train.py) uses an
+L1 loss on the soft-argmax point, a cross-entropy against a Gaussian heatmap (σ one cell) that
+keeps the softmax unimodal, and a binary cross-entropy on visibility. The reported confidence is
+min(coarse, fine) presence probability: both stages must agree that the keypoint is there.
+
+Weight files (`save_weights` / `load_weights`) are `torch.save` dictionaries loaded with
+`weights_only=True` (no code runs on load), parameters stored as float16 (half the size; the
+held-out figures in the model card are measured after that rounding).
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Sequence
+
+import cv2
+import numpy as np
+import torch
+import torch.nn as nn
+import torch.nn.functional as F
+
+FORMAT = "uibvs_learned.keypoints/1"
+WORK_SIZE = (320, 240)          # (width, height) the model works at; other frames are resized
+COARSE_DOWNSAMPLE = 2           # coarse input = work image / 2 (160×120)
+CROP_SIZE = 96                  # fine crop, full resolution
+CROP_JITTER_PX = 14.0           # fine training: crop centre = truth + uniform offset in ±this (px)
+PAD_VALUE = 128                 # crops beyond the image are filled with mid grey (0 after normalising)
+
+
+class WeightsError(ValueError):
+    """A weight file is missing, unreadable, or not a keypoint model of this format."""
+
+
+# -- network ------------------------------------------------------------------------------------------
+def _cbr(cin: int, cout: int, stride: int = 1, dilation: int = 1) -> nn.Sequential:
+    return nn.Sequential(nn.Conv2d(cin, cout, 3, stride, dilation, dilation=dilation, bias=False),
+                         nn.BatchNorm2d(cout), nn.ReLU(inplace=True))
+
+
+@dataclass(frozen=True)
+class NetConfig:
+    """Widths of the four resolution levels (/2, /2, /4, /8) and the heatmap stride (2 or 4)."""
+
+    widths: tuple[int, int, int, int] = (16, 24, 32, 64)
+    out_stride: int = 2
+
+
+class HeatmapNet(nn.Module):
+    """Small U-Net-like encoder (strides 2, 4, 8; dilated 3×3 convolutions at /8 give a receptive
+    field of ~120 input px) and decoder up to `out_stride`; heatmap and presence heads."""
+
+    def __init__(self, n_keypoints: int, config: NetConfig = NetConfig()):
+        super().__init__()
+        if config.out_stride not in (2, 4):
+            raise ValueError(f"out_stride: expected 2 or 4, got {config.out_stride}")
+        w0, w1, w2, w3 = config.widths
+        self.config = config
+        self.stem = nn.Sequential(_cbr(3, w0, 2), _cbr(w0, w1))
+        self.down4 = nn.Sequential(_cbr(w1, w2, 2), _cbr(w2, w2))
+        self.down8 = nn.Sequential(_cbr(w2, w3, 2), _cbr(w3, w3, 1, 2), _cbr(w3, w3, 1, 4))
+        self.up4 = nn.Sequential(nn.Conv2d(w3 + w2, w2, 1, bias=False), nn.BatchNorm2d(w2), nn.ReLU(inplace=True),
+                                 _cbr(w2, w2))
+        last = w2
+        if config.out_stride == 2:
+            self.up2 = nn.Sequential(nn.Conv2d(w2 + w1, w1, 1, bias=False), nn.BatchNorm2d(w1),
+                                     nn.ReLU(inplace=True), _cbr(w1, w1))
+            last = w1
+        self.heat = nn.Conv2d(last, n_keypoints, 1)
+        self.presence = nn.Conv2d(w3, n_keypoints, 1)
+
+    def forward(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """x (B, 3, H, W) normalised → heatmap logits (B, K, H/s, W/s), presence logits (B, K)."""
+        s2 = self.stem(x)
+        s4 = self.down4(s2)
+        s8 = self.down8(s4)
+        u = F.interpolate(s8, size=s4.shape[-2:], mode="bilinear", align_corners=False)
+        u = self.up4(torch.cat([u, s4], 1))
+        if self.config.out_stride == 2:
+            u = F.interpolate(u, size=s2.shape[-2:], mode="bilinear", align_corners=False)
+            u = self.up2(torch.cat([u, s2], 1))
+        presence = self.presence(s8).amax(dim=(-2, -1))
+        return self.heat(u), presence
+
+
+def soft_argmax(logits: torch.Tensor, stride: int) -> tuple[torch.Tensor, torch.Tensor]:
+    """Expected input pixel (B, K, 2) of the spatial softmax of `logits` (B, K, h, w), and the
+    log-probabilities (B, K, h, w). Cell (i, j) sits at stride·(i, j) + (stride − 1)/2."""
+    B, K, h, w = logits.shape
+    logp = F.log_softmax(logits.reshape(B, K, h * w), dim=-1).reshape(B, K, h, w)
+    p = logp.exp()
+    xs = torch.arange(w, dtype=logits.dtype, device=logits.device) * stride + 0.5 * (stride - 1)
+    ys = torch.arange(h, dtype=logits.dtype, device=logits.device) * stride + 0.5 * (stride - 1)
+    u = (p.sum(dim=2) * xs).sum(-1)
+    v = (p.sum(dim=3) * ys).sum(-1)
+    return torch.stack([u, v], dim=-1), logp
+
+
+def normalise(images_u8: np.ndarray) -> torch.Tensor:
+    """(B, H, W, 3) uint8 RGB → (B, 3, H, W) float32 in about −2..2 (mid grey = 0)."""
+    x = torch.from_numpy(np.ascontiguousarray(images_u8)).permute(0, 3, 1, 2).float()
+    return (x - 127.5) / 64.0
+
+
+# -- crops and scales (numpy; shared by training and inference) ------------------------------------
+def downsample(images_u8: np.ndarray, factor: int = COARSE_DOWNSAMPLE) -> np.ndarray:
+    """Area-average by an integer factor; pixel i of the result is at factor·i + (factor−1)/2."""
+    B, H, W, C = images_u8.shape
+    h, w = H // factor, W // factor
+    out = np.empty((B, h, w, C), np.uint8)
+    for s in range(0, B, 256):                  # in chunks: a float copy of a whole data set is GBs
+        x = images_u8[s:s + 256, :h * factor, :w * factor].reshape(-1, h, factor, w, factor, C)
+        out[s:s + 256] = np.rint(x.mean(axis=(2, 4), dtype=np.float32))
+    return out
+
+
+def crop_origins(centres: np.ndarray, size: int = CROP_SIZE) -> np.ndarray:
+    """Integer top-left corners (N, 2) of crops centred (to the nearest pixel) on `centres` (N, 2)."""
+    return np.floor(np.asarray(centres, float) + 0.5).astype(np.int64) - size // 2
+
+
+def cut_crops(images_u8: np.ndarray, image_index: np.ndarray, origins: np.ndarray, size: int = CROP_SIZE,
+              flip: np.ndarray | None = None) -> np.ndarray:
+    """Crops (N, size, size, 3) uint8 at integer `origins` (x0, y0) of images[image_index], filled
+    with `PAD_VALUE` beyond the image; `flip` (N,) bool mirrors a crop left-right."""
+    N = len(origins)
+    _, H, W, _ = images_u8.shape
+    out = np.full((N, size, size, 3), PAD_VALUE, np.uint8)
+    for n in range(N):
+        x0, y0 = int(origins[n, 0]), int(origins[n, 1])
+        xa, ya, xb, yb = max(x0, 0), max(y0, 0), min(x0 + size, W), min(y0 + size, H)
+        if xa < xb and ya < yb:
+            out[n, ya - y0:yb - y0, xa - x0:xb - x0] = images_u8[image_index[n], ya:yb, xa:xb]
+        if flip is not None and flip[n]:
+            out[n] = out[n, :, ::-1]
+    return out
+
+
+def to_work_size(images: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+    """Stack frames as (B, 240, 320, 3) uint8 RGB (resized when needed) and the (B, 2) scale
+    (original px per work px) that maps work pixels back: u = (u_work + 0.5)·s − 0.5."""
+    W, H = WORK_SIZE
+    out = np.empty((len(images), H, W, 3), np.uint8)
+    scale = np.ones((len(images), 2))
+    for i, img in enumerate(images):
+        img = np.asarray(img)
+        if img.ndim != 3 or img.shape[2] < 3 or img.dtype != np.uint8:
+            raise ValueError(f"expected an RGB uint8 image (H, W, 3), got {img.dtype} {img.shape}")
+        img = img[..., :3]
+        h, w = img.shape[:2]
+        if (w, h) != (W, H):
+            interp = cv2.INTER_AREA if w > W else cv2.INTER_LINEAR
+            img = cv2.resize(img, (W, H), interpolation=interp)
+            scale[i] = (w / W, h / H)
+        out[i] = img
+    return out, scale
+
+
+# -- the two-stage model --------------------------------------------------------------------------
+@dataclass
+class ModelConfig:
+    keypoints: tuple[str, ...]
+    coarse: NetConfig = field(default_factory=lambda: NetConfig((12, 16, 32, 48), 4))
+    fine: NetConfig = field(default_factory=lambda: NetConfig((16, 24, 32, 64), 2))
+    refine_passes: int = 2
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["keypoints"] = list(self.keypoints)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "ModelConfig":
+        return cls(tuple(d["keypoints"]), NetConfig(tuple(d["coarse"]["widths"]), int(d["coarse"]["out_stride"])),
+                   NetConfig(tuple(d["fine"]["widths"]), int(d["fine"]["out_stride"])), int(d.get("refine_passes", 2)))
+
+
+@dataclass
+class KeypointResult:
+    """Per image and keypoint: point (u, v) px in the original frame, confidence, and the stages'."""
+
+    points: np.ndarray              # (B, K, 2)
+    confidence: np.ndarray          # (B, K) = min(coarse, fine)
+    coarse_points: np.ndarray       # (B, K, 2)
+    coarse_confidence: np.ndarray   # (B, K)
+    fine_confidence: np.ndarray     # (B, K)
+    seconds: float = 0.0
+
+
+class KeypointModel(nn.Module):
+    """Coarse (whole image, /2) and fine (96×96 crop) heatmap networks for K keypoints."""
+
+    def __init__(self, config: ModelConfig):
+        super().__init__()
+        self.config = config
+        self.keypoints = tuple(config.keypoints)
+        self.coarse = HeatmapNet(len(self.keypoints), config.coarse)
+        self.fine = HeatmapNet(len(self.keypoints), config.fine)
+        self.meta: dict = {}
+
+    @property
+    def device(self) -> torch.device:
+        return next(self.parameters()).device
+
+    @property
+    def coarse_stride_px(self) -> int:
+        """Heatmap cell size of the coarse stage in work pixels."""
+        return self.config.coarse.out_stride * COARSE_DOWNSAMPLE
+
+    def coarse_forward(self, small_u8: np.ndarray):
+        """Downsampled images (B, 120, 160, 3) → points in work px (B, K, 2), presence logits, log-probs."""
+        logits, pres = self.coarse(normalise(small_u8).to(self.device))
+        pts, logp = soft_argmax(logits, self.config.coarse.out_stride)
+        f = COARSE_DOWNSAMPLE
+        return pts * f + 0.5 * (f - 1), pres, logp
+
+    def fine_forward(self, crops_u8: np.ndarray):
+        """Crops (N, 96, 96, 3) → points in crop px (N, K, 2), presence logits (N, K), log-probs."""
+        logits, pres = self.fine(normalise(crops_u8).to(self.device))
+        pts, logp = soft_argmax(logits, self.config.fine.out_stride)
+        return pts, pres, logp
+
+    @torch.no_grad()
+    def detect(self, images: Sequence[np.ndarray], refine_passes: int | None = None) -> KeypointResult:
+        """Every keypoint in each image (any size; RGB uint8): coarse, then `refine_passes` fine crops."""
+        t0 = time.perf_counter()
+        self.eval()
+        work, scale = to_work_size(images)
+        B, K = len(work), len(self.keypoints)
+        cpts, cpres, _ = self.coarse_forward(downsample(work))
+        cpts = cpts.cpu().numpy().astype(np.float64)
+        c_conf = torch.sigmoid(cpres).cpu().numpy().astype(np.float64)
+        pts = cpts.copy()
+        f_conf = np.ones((B, K))
+        idx_img = np.repeat(np.arange(B), K)
+        idx_kp = np.tile(np.arange(K), B)
+        passes = self.config.refine_passes if refine_passes is None else int(refine_passes)
+        for _ in range(max(passes, 0)):
+            centres = pts.reshape(B * K, 2)
+            centres = np.clip(np.nan_to_num(centres), [0, 0], [WORK_SIZE[0] - 1, WORK_SIZE[1] - 1])
+            origins = crop_origins(centres)
+            crops = cut_crops(work, idx_img, origins)
+            fpts, fpres, _ = self.fine_forward(crops)
+            sel = np.arange(B * K)
+            fp = fpts.cpu().numpy()[sel, idx_kp].astype(np.float64) + origins
+            pts = fp.reshape(B, K, 2)
+            f_conf = torch.sigmoid(fpres).cpu().numpy()[sel, idx_kp].astype(np.float64).reshape(B, K)
+        conf = np.minimum(c_conf, f_conf) if passes > 0 else c_conf
+
+        def back(p):
+            return (p + 0.5) * scale[:, None, :] - 0.5
+        return KeypointResult(back(pts), conf, back(cpts), c_conf, f_conf, time.perf_counter() - t0)
+
+
+# -- weight files ---------------------------------------------------------------------------------
+def count_parameters(module: nn.Module) -> int:
+    return sum(p.numel() for p in module.parameters())
+
+
+def save_weights(model: KeypointModel, path: str | Path, meta: dict | None = None) -> Path:
+    """Write the model (float16 parameters, float32 batch-norm statistics) with its config and meta."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+
+    def pack(sd):
+        return {k: (v.half() if v.is_floating_point() and "running" not in k else v).clone()
+                for k, v in sd.items()}
+    blob = {"format": FORMAT, "config": model.config.to_dict(), "coarse": pack(model.coarse.state_dict()),
+            "fine": pack(model.fine.state_dict()), "meta": dict(meta or model.meta)}
+    torch.save(blob, path)
+    return path
+
+
+def load_weights(path: str | Path, device: str = "cpu") -> KeypointModel:
+    """A `KeypointModel` from a weight file, in eval mode; `WeightsError` saying what is wrong."""
+    from . import resolve_weights, shipped_weights
+    p = resolve_weights(path)
+    if not p.is_file():
+        shipped = ", ".join(shipped_weights()) or "none"
+        raise WeightsError(f"weight file {str(path)!r} not found (looked for it as a path and in "
+                           f"{p.parent if p.parent.name == 'weights' else 'uibvs_learned/weights'}; shipped: {shipped}). "
+                           "Train one with `python -m uibvs_learned.train`.")
+    try:
+        blob = torch.load(p, map_location=device, weights_only=True)
+    except Exception as exc:
+        raise WeightsError(f"{p}: not a readable torch weight file ({type(exc).__name__}: "
+                           f"{str(exc).splitlines()[0] if str(exc) else 'no detail'}); "
+                           "the file may be truncated or corrupt — re-train or re-install it") from None
+    if not isinstance(blob, dict) or blob.get("format") != FORMAT:
+        found = blob.get("format") if isinstance(blob, dict) else type(blob).__name__
+        raise WeightsError(f"{p}: not a uibvs_learned keypoint model (expected format {FORMAT!r}, found {found!r})")
+    try:
+        model = KeypointModel(ModelConfig.from_dict(blob["config"]))
+        for name in ("coarse", "fine"):
+            getattr(model, name).load_state_dict({k: v.float() if v.is_floating_point() else v
+                                                  for k, v in blob[name].items()})
+    except (KeyError, TypeError, ValueError, RuntimeError) as exc:
+        raise WeightsError(f"{p}: weights do not match the model ({type(exc).__name__}: "
+                           f"{str(exc).splitlines()[0]})") from None
+    model.meta = dict(blob.get("meta") or {})
+    model.to(device)
+    model.eval()
+    return model
+
+
+__all__ = ["KeypointModel", "ModelConfig", "NetConfig", "HeatmapNet", "KeypointResult", "WeightsError",
+           "soft_argmax", "save_weights", "load_weights", "cut_crops", "crop_origins", "downsample",
+           "to_work_size", "normalise", "WORK_SIZE", "CROP_SIZE", "CROP_JITTER_PX", "COARSE_DOWNSAMPLE"]

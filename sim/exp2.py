@@ -1,0 +1,506 @@
+"""EXP-2 experiment: drive the three screws of the UR10 cell from random starts at several camera
+angles and compare the aligned screwdriver poses with the simulation's ground truth (the paper's
+Table II), for the signed orientation feature, the paper's energy, or both.
+
+    python -m uibvs_sim.exp2 [--runs 10] [--angles 30 60 90 120 150] [--rig RIG]
+                             [--form signed|energy|both] [--image-size 320 240] [--out DIR] [--quick]
+
+Rig: `--rig`, by default `rigs/screwcell_rendered.yaml` (rendered cell, image-processing
+detectors) when that file exists and loads with the task, otherwise
+`rigs/screwcell_rendered_truth.yaml` (same rendered cell, detectors that report the ground-truth
+projections); the choice and why are printed and kept in results.yaml. Any rig with the roles of
+`tasks/screwdriving.yaml` and a `camera_angle_deg`/`image_size` robot parameter works, e.g.
+`rigs/projective_ur10.yaml` (no images, ~10 s a run). Detectors that report ground truth never
+look at the images, so `--set rig.cameras.overhead.plugin=projective --set
+rig.cameras.side.plugin=projective` runs the same rendered cell without rendering: the same
+numbers, about 8× less CPU time.
+
+Errors, per screw, at the aligned pose stored before driving (`store_joints` label screwN):
+position = |tool tip − screw head| (mm), angle = ∠(tool axis, screw axis) (deg); a screw counts as
+driven when the world says it went home. Runs are paired: run i uses seed `--seed` + i at every
+angle and with both forms.
+
+Writes into OUT: `table.md` (Table II: error mean/std per angle, screws driven, failures with
+their reasons, signed-vs-energy comparison, wall time per run), `results.yaml` (every run and
+screw), `trajectory.png` (tip path projections of the first successful run, by phase),
+`approach.png` (the stand-off → head approach of each screw), `scatter.png` (final tip positions
+relative to each head, per angle) and one run folder per run under `runs/` (plus
+`final_state.yaml`: the world's ground truth after the run — screw depths, driven home or not).
+`--quick` is a smoke run: 1 run at 90° (at 160×120 unless `--image-size` says otherwise).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from uibvs_bt.record import load_run
+from uibvs_bt.registry import default_registry
+from uibvs_bt.rig import load_rig
+from uibvs_bt.runner import run_task
+from uibvs_bt.tree.spec import load_task
+
+from .ur10 import axis_from_angles
+
+ROOT = Path(__file__).resolve().parents[1]
+DEFAULT_TASK = ROOT / "tasks" / "screwdriving.yaml"
+IMAGE_RIG = ROOT / "rigs" / "screwcell_rendered.yaml"
+TRUTH_RIG = ROOT / "rigs" / "screwcell_rendered_truth.yaml"
+SCREWS = ("screw1", "screw2", "screw3")
+ANGLES = (30.0, 60.0, 90.0, 120.0, 150.0)
+FORMS = ("signed", "energy")
+# Phases of the task by leaf-name prefix (tasks/screwdriving.yaml names its leaves "<phase> <screw> ...").
+PHASES = ("align", "locate", "back off", "approach", "turn", "retract")
+
+
+def default_rig(task_file: Path = DEFAULT_TASK) -> tuple[Path, str]:
+    """(rig, why): the image-processing rig if it exists and the task validates on it, else the truth rig."""
+    if not IMAGE_RIG.is_file():
+        return TRUTH_RIG, f"{IMAGE_RIG.name} does not exist yet"
+    reg = default_registry()
+    try:
+        spec = load_rig(IMAGE_RIG, reg)
+        load_task(task_file, reg, spec.roles())
+    except Exception as exc:  # any load/validation problem: say it and fall back
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        return TRUTH_RIG, f"{IMAGE_RIG.name} does not load: {first}"
+    return IMAGE_RIG, "image-processing detectors"
+
+
+@dataclass
+class ScrewResult:
+    aligned: bool = False                 # the aligned pose was stored
+    position_mm: float = float("nan")     # |tip − head| at the aligned pose
+    angle_deg: float = float("nan")       # ∠(tool axis, screw axis) at the aligned pose
+    error_xyz_mm: list = field(default_factory=lambda: [float("nan")] * 3)   # tip − head
+    far_angle_deg: float = float("nan")   # axis error after the first (far) alignment
+    standoff_off_axis_mm: float = float("nan")   # stand-off tip's distance from the screw axis line
+    standoff_height_mm: float = float("nan")     # ... and how far up the axis from the head
+    driven: bool = False                  # driven home (world's ground truth at the end)
+    depth_mm: float = 0.0
+    ticks: dict = field(default_factory=dict)    # phase → ticks (orientation: "align far", "align near")
+
+
+@dataclass
+class ScrewdrivingRun:
+    seed: int
+    angle_deg: float
+    form: str
+    status: str
+    reason: str
+    run_dir: str
+    wall_s: float
+    cpu_s: float                                 # process CPU time (the machine may be shared)
+    ticks: int
+    sim_time_s: float
+    image_size: list
+    screws: dict = field(default_factory=dict)   # screw → ScrewResult
+
+    @property
+    def driven(self) -> int:
+        return sum(s.driven for s in self.screws.values())
+
+
+def _axis_error_deg(alpha_deg: float, beta_deg: float, screw_axis) -> float:
+    """Angle between the tool axis at (alpha, beta) and the direction into the screw (−axis)."""
+    a = axis_from_angles(alpha_deg, beta_deg)
+    return float(np.degrees(np.arccos(np.clip(-a @ np.asarray(screw_axis, dtype=float), -1.0, 1.0))))
+
+
+def _leaf_ticks(leaves: list[str], screw: str) -> dict[str, int]:
+    """Ticks spent in each phase of one screw (from ticks.csv's leaf column)."""
+    out: dict[str, int] = {}
+    for leaf in leaves:
+        words = leaf.split(" ")
+        if screw not in words:
+            continue
+        key = leaf.split(f" {screw}")[0]
+        if key == "align":
+            key = f"align {words[-1]}"            # align far / align near
+        out[key] = out.get(key, 0) + 1
+    return out
+
+
+def evaluate_run(run_dir: Path, final_truth: dict | None) -> dict[str, ScrewResult]:
+    """Per-screw errors of a run folder against its ground truth (start) and final world state."""
+    data = load_run(run_dir)
+    truth = (data.ground_truth or {}).get("screws", {})
+    stored = (data.result or {}).get("stored", {}) or {}
+    leaves = list(data.ticks.get("leaf", []))
+    alpha, beta = data.ticks.get("alpha_deg"), data.ticks.get("beta_deg")
+    out = {}
+    for screw in SCREWS:
+        if screw not in truth:
+            continue
+        t = truth[screw]
+        res = ScrewResult(ticks=_leaf_ticks(leaves, screw))
+        far = [i for i, leaf in enumerate(leaves) if leaf == f"align {screw} far"]
+        if far and alpha is not None:
+            res.far_angle_deg = _axis_error_deg(alpha[far[-1]], beta[far[-1]], t["axis"])
+        back = [i for i, leaf in enumerate(leaves) if leaf == f"back off {screw}"]
+        if back and "x_mm" in data.ticks:
+            tip = np.array([data.ticks[c][back[-1]] for c in ("x_mm", "y_mm", "z_mm")])
+            v = tip - np.array(t.get("start_head_mm", t["head_mm"]))
+            u = np.asarray(t["axis"], dtype=float)
+            res.standoff_height_mm = float(v @ u)
+            res.standoff_off_axis_mm = float(np.linalg.norm(v - (v @ u) * u))
+        if screw in stored:
+            v = stored[screw]["values"]
+            # Before this screw is driven its head is where the run started (truth at the start).
+            err = np.array([v[k] for k in "xyz"]) - np.array(t.get("start_head_mm", t["head_mm"]))
+            res.aligned = True
+            res.error_xyz_mm = [float(e) for e in err]
+            res.position_mm = float(np.linalg.norm(err))
+            res.angle_deg = _axis_error_deg(v["alpha"], v["beta"], t["axis"])
+        if final_truth is not None:
+            s = final_truth.get("screws", {}).get(screw, {})
+            res.driven = bool(s.get("driven_home", False))
+            res.depth_mm = float(s.get("depth_mm", 0.0))
+        out[screw] = res
+    return out
+
+
+def drive_once(task_file: Path, rig_file: Path, seed: int, angle_deg: float, form: str, out: Path,
+               image_size=(160, 120), task_params: dict | None = None, extra_rig: dict | None = None,
+               max_ticks: int | None = None) -> ScrewdrivingRun:
+    """One full screwdriving run through the runner; errors from its run folder."""
+    reg = default_registry()
+    over = {"robot.params.camera_angle_deg": float(angle_deg),
+            "robot.params.image_size": [int(image_size[0]), int(image_size[1])], **(extra_rig or {})}
+    rig = load_rig(rig_file, reg, over)
+    task = load_task(task_file, reg, rig.roles(), {"form": form, **(task_params or {})})
+    seen = {}
+
+    def grab(tick, ctx):
+        seen.setdefault("world", ctx.rig.robot.world)
+
+    t0, c0 = time.perf_counter(), time.process_time()
+    result = run_task(task, rig, reg, out=out, seed=seed, progress=None, on_tick=grab, max_ticks=max_ticks)
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    world = seen.get("world")
+    final = world.ground_truth() if world is not None else None
+    if final is not None:
+        (result.run_dir / "final_state.yaml").write_text(yaml.safe_dump(_plain_data(final), sort_keys=False))
+    if world is not None and callable(getattr(world, "close", None)):
+        world.close()                         # release the renderer now, not at garbage collection
+    run = ScrewdrivingRun(seed, float(angle_deg), form, result.status, result.reason, str(result.run_dir), wall,
+                          cpu, result.ticks, result.sim_time_s, [int(image_size[0]), int(image_size[1])])
+    run.screws = evaluate_run(result.run_dir, final)
+    return run
+
+
+def _plain_data(obj):
+    """numpy scalars/arrays and tuples as plain YAML data."""
+    if isinstance(obj, dict):
+        return {str(k): _plain_data(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_plain_data(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return obj.tolist()
+    if isinstance(obj, np.generic):
+        return obj.item()
+    return obj
+
+
+# -- tables -------------------------------------------------------------------------------------------
+def _stats(values) -> tuple[str, str]:
+    v = np.asarray([x for x in values if np.isfinite(x)], dtype=float)
+    if v.size == 0:
+        return "–", "–"
+    return f"{v.mean():.4f}", f"{v.std():.4f}"
+
+
+def _sel(runs, angle=None, form=None):
+    return [r for r in runs if (angle is None or r.angle_deg == angle) and (form is None or r.form == form)]
+
+
+def table_markdown(runs: list[ScrewdrivingRun], angles, forms) -> str:
+    """Table II (per form): error mean/std per angle over every aligned screw; then per screw,
+    screws driven, failures and the forms side by side."""
+    lines = []
+    head = "| | " + " | ".join(f"{a:g}° mean | {a:g}° std" for a in angles) + " |"
+    rule = "|---|" + "---|---|" * len(angles)
+    for form in forms:
+        lines += [f"**Form `{form}`**: errors at the aligned pose, before driving (all aligned screws of all runs)",
+                  "", head, rule]
+        for label, attr in (("position (mm)", "position_mm"), ("angle (deg)", "angle_deg")):
+            cells = []
+            for a in angles:
+                vals = [getattr(s, attr) for r in _sel(runs, a, form) for s in r.screws.values() if s.aligned]
+                cells += list(_stats(vals))
+            lines.append(f"| {label} | " + " | ".join(cells) + " |")
+        cells = []
+        for a in angles:
+            rs = _sel(runs, a, form)
+            cells += [f"{sum(r.driven for r in rs)}/{3 * len(rs)} driven",
+                      f"{sum(r.status == 'succeeded' for r in rs)}/{len(rs)} runs ok"]
+        lines += ["| screws | " + " | ".join(cells) + " |", ""]
+
+        lines += [f"Per screw (`{form}`): position mm / angle deg, mean ± std; screws driven", "",
+                  "| screw | " + " | ".join(f"{a:g}°" for a in angles) + " |", "|---|" + "---|" * len(angles)]
+        for screw in SCREWS:
+            cells = []
+            for a in angles:
+                ss = [r.screws[screw] for r in _sel(runs, a, form) if screw in r.screws]
+                ok = [s for s in ss if s.aligned]
+                if not ok:
+                    cells.append(f"– ({sum(s.driven for s in ss)}/{len(ss)})")
+                    continue
+                p = np.array([s.position_mm for s in ok])
+                g = np.array([s.angle_deg for s in ok])
+                cells.append(f"{p.mean():.3f} ± {p.std():.3f} / {g.mean():.3f} ± {g.std():.3f} "
+                             f"({sum(s.driven for s in ss)}/{len(ss)})")
+            lines.append(f"| {screw} | " + " | ".join(cells) + " |")
+        lines.append("")
+
+        per_run = []
+        for a in angles:
+            counts = [r.driven for r in _sel(runs, a, form)]
+            per_run.append(f"{a:g}°: " + ", ".join(f"{c}/3" for c in counts))
+        lines += [f"Screws driven per run (`{form}`): " + "; ".join(per_run), ""]
+
+    failed = [r for r in runs if r.status != "succeeded"]
+    lines += ["Failures:" if failed else "Failures: none", ""]
+    if failed:
+        lines += ["| angle | form | seed | screws driven | reason |", "|---|---|---|---|---|"]
+        for r in failed:
+            reason = r.reason.replace("|", "/").replace("\n", " ")
+            lines.append(f"| {r.angle_deg:g}° | {r.form} | {r.seed} | {r.driven}/3 | {reason} |")
+        lines.append("")
+
+    lines += ["Orientation feature: signed vs the paper's energy (mean over aligned screws; ticks include "
+              "the Jacobian probe; far = first alignment, near = with the tip on the head; stand-off = where the "
+              "tip backed off to, its distance from the screw axis)", "",
+              "| angle | form | runs ok | position mm | angle deg | angle after far pass deg | ticks align far "
+              "| ticks align near | stand-off off axis mm | ticks per run |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for a in angles:
+        for form in forms:
+            rs = _sel(runs, a, form)
+            ss = [s for r in rs for s in r.screws.values()]
+            ok = [s for s in ss if s.aligned]
+
+            def mean(vals, fmt="{:.4f}"):
+                v = np.asarray([x for x in vals if np.isfinite(x)], dtype=float)
+                return fmt.format(v.mean()) if v.size else "–"
+            lines.append(f"| {a:g}° | {form} | {sum(r.status == 'succeeded' for r in rs)}/{len(rs)} "
+                         f"| {mean([s.position_mm for s in ok])} | {mean([s.angle_deg for s in ok])} "
+                         f"| {mean([s.far_angle_deg for s in ss])} "
+                         f"| {mean([s.ticks.get('align far', np.nan) for s in ss], '{:.0f}')} "
+                         f"| {mean([s.ticks.get('align near', np.nan) for s in ok], '{:.0f}')} "
+                         f"| {mean([s.standoff_off_axis_mm for s in ss], '{:.3f}')} "
+                         f"| {mean([r.ticks for r in rs], '{:.0f}')} |")
+    walls, cpus = [r.wall_s for r in runs], [r.cpu_s for r in runs]
+    sizes = sorted({tuple(r.image_size) for r in runs})
+    lines += ["", f"{len(runs)} runs at " + ", ".join(f"{w}×{h}" for w, h in sizes)
+              + f"; per run: wall time {np.mean(walls):.1f} s mean ({np.min(walls):.1f}–{np.max(walls):.1f} s), "
+              f"CPU time {np.mean(cpus):.1f} s mean ({np.min(cpus):.1f}–{np.max(cpus):.1f} s)."]
+    return "\n".join(lines) + "\n"
+
+
+# -- plots --------------------------------------------------------------------------------------------
+def _phase(leaf: str) -> str | None:
+    return next((p for p in PHASES if leaf.startswith(p + " ")), None)
+
+
+def trajectory_plots(run_dir: Path, out: Path) -> list[Path]:
+    """Tip path of one run on the XY/YZ/XZ planes coloured by phase (trajectory.png), and the
+    stand-off → head approach of each screw relative to its head (approach.png)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    from matplotlib.figure import Figure
+    data = load_run(run_dir)
+    leaves = list(data.ticks["leaf"])
+    p = np.column_stack([data.ticks[c] for c in ("x_mm", "y_mm", "z_mm")])
+    truth = (data.ground_truth or {}).get("screws", {})
+    planes = ((0, 1), (1, 2), (0, 2))
+    colours = dict(zip(PHASES, ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:gray")))
+    phases = np.array([_phase(x) or "" for x in leaves])
+    fig = Figure(figsize=(12, 4), dpi=100)
+    for k, (a, b) in enumerate(planes):
+        ax = fig.add_subplot(1, 3, k + 1)
+        ax.plot(p[:, a], p[:, b], lw=0.6, color="lightgray", zorder=1)
+        for ph in PHASES:
+            sel = phases == ph
+            if sel.any():
+                ax.scatter(p[sel, a], p[sel, b], s=2, color=colours[ph], label=ph, zorder=2)
+        for name, t in truth.items():
+            h = t.get("start_head_mm", t["head_mm"])
+            ax.scatter([h[a]], [h[b]], marker="x", s=50, color="black", zorder=3)
+            ax.annotate(name, (h[a], h[b]), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        ax.set_xlabel(f"{'xyz'[a]} [mm]")
+        ax.set_ylabel(f"{'xyz'[b]} [mm]")
+        ax.grid(True, alpha=0.3)
+        ax.set_aspect("equal", adjustable="datalim")
+    fig.axes[0].legend(fontsize=7, markerscale=4)
+    fig.suptitle("EXP-2 tool tip path (one run, three screws)")
+    fig.tight_layout()
+    p1 = out / "trajectory.png"
+    fig.savefig(p1)
+
+    fig = Figure(figsize=(12, 4), dpi=100)
+    for k, (a, b) in enumerate(planes):
+        ax = fig.add_subplot(1, 3, k + 1)
+        for name, t in truth.items():
+            sel = np.array([leaf == f"approach {name}" for leaf in leaves])
+            if not sel.any():
+                continue
+            h = np.array(t.get("start_head_mm", t["head_mm"]))
+            q = p[sel] - h
+            ax.plot(q[:, a], q[:, b], lw=1, marker=".", ms=3, label=name)
+        ax.scatter([0], [0], marker="+", s=120, color="black", label="screw head")
+        ax.set_xlabel(f"{'xyz'[a]} − head [mm]")
+        ax.set_ylabel(f"{'xyz'[b]} − head [mm]")
+        ax.grid(True, alpha=0.3)
+        ax.set_aspect("equal", adjustable="datalim")
+    fig.axes[0].legend(fontsize=7)
+    fig.suptitle("EXP-2 approach along the screw axis: stand-off → head (position servo)")
+    fig.tight_layout()
+    p2 = out / "approach.png"
+    fig.savefig(p2)
+    return [p1, p2]
+
+
+def scatter_plot(runs: list[ScrewdrivingRun], out: Path) -> Path:
+    """Final tip positions relative to each screw head, per camera angle, on the XY/YZ/XZ planes."""
+    import matplotlib
+    matplotlib.use("Agg")
+    from matplotlib.figure import Figure
+    fig = Figure(figsize=(12, 4), dpi=100)
+    angles = sorted({r.angle_deg for r in runs})
+    for k, (a, b) in enumerate(((0, 1), (1, 2), (0, 2))):
+        ax = fig.add_subplot(1, 3, k + 1)
+        for ang in angles:
+            e = np.array([s.error_xyz_mm for r in runs if r.angle_deg == ang for s in r.screws.values()
+                          if s.aligned])
+            if e.size:
+                ax.scatter(e[:, a], e[:, b], s=12, label=f"{ang:g}°")
+        ax.scatter([0], [0], marker="+", s=120, color="black", label="head")
+        ax.set_xlabel(f"{'xyz'[a]} error [mm]")
+        ax.set_ylabel(f"{'xyz'[b]} error [mm]")
+        ax.grid(True, alpha=0.3)
+        ax.set_aspect("equal", adjustable="datalim")
+    fig.axes[0].legend(fontsize=7)
+    fig.suptitle("EXP-2 aligned tip positions relative to the screw heads (all screws, per camera angle)")
+    fig.tight_layout()
+    path = out / "scatter.png"
+    fig.savefig(path)
+    return path
+
+
+def _plain(run: ScrewdrivingRun) -> dict:
+    d = _plain_data(asdict(run))
+    d["screws_driven"] = run.driven
+    return d
+
+
+def write_outputs(runs: list[ScrewdrivingRun], angles, forms, out: Path, rig: Path, rig_why: str) -> str:
+    table = table_markdown(runs, angles, forms)
+    header = (f"EXP-2 screwdriving, rig `{_rel(rig)}` ({rig_why}), task `{_rel(DEFAULT_TASK)}`.\n"
+              "Error = stored aligned pose − ground truth (tip vs head in mm, tool axis vs screw axis in deg).\n\n")
+    (out / "table.md").write_text(header + table)
+    doc = {"rig": str(rig), "rig_choice": rig_why, "angles_deg": [float(a) for a in angles], "forms": list(forms),
+           "runs": [_plain(r) for r in runs]}
+    (out / "results.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
+    if runs:
+        scatter_plot(runs, out)
+    first_ok = next((r for r in runs if r.status == "succeeded"), None)
+    if first_ok:
+        trajectory_plots(Path(first_ok.run_dir), out)
+    return table
+
+
+def load_results(path: Path) -> tuple[list[ScrewdrivingRun], dict]:
+    """Runs (and the header) of a results.yaml written by this experiment."""
+    doc = yaml.safe_load(Path(path).read_text())
+    runs = []
+    for d in doc.get("runs", []):
+        d = dict(d)
+        d.pop("screws_driven", None)
+        d.setdefault("cpu_s", float("nan"))         # not recorded by the first version
+        screws = {k: ScrewResult(**v) for k, v in (d.pop("screws", None) or {}).items()}
+        runs.append(ScrewdrivingRun(**d, screws=screws))
+    return runs, doc
+
+
+def _rel(path: Path) -> str:
+    try:
+        return str(Path(path).resolve().relative_to(ROOT))
+    except ValueError:
+        return str(path)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", type=int, default=10, help="runs per angle (and form)")
+    ap.add_argument("--angles", type=float, nargs="+", default=list(ANGLES), help="camera angles (deg)")
+    ap.add_argument("--rig", type=Path, default=None,
+                    help=f"rig file (default: {IMAGE_RIG.relative_to(ROOT)} if it exists and loads, else "
+                         f"{TRUTH_RIG.relative_to(ROOT)})")
+    ap.add_argument("--task", type=Path, default=DEFAULT_TASK)
+    ap.add_argument("--form", choices=("signed", "energy", "both"), default="both",
+                    help="orientation feature form (both: every run with each)")
+    ap.add_argument("--image-size", type=int, nargs=2, default=None, metavar=("W", "H"),
+                    help="camera image size (default 320 240; 160 120 with --quick)")
+    ap.add_argument("--seed", type=int, default=0, help="seed of the first run; run i uses seed + i")
+    ap.add_argument("--out", type=Path, default=Path("results/exp2"))
+    ap.add_argument("--quick", action="store_true", help="smoke run: 1 run at 90° (160×120 unless --image-size)")
+    ap.add_argument("--replot", action="store_true",
+                    help="rewrite table.md and the plots from OUT/results.yaml without running anything")
+    ap.add_argument("--set", action="append", default=[], metavar="[rig.]PATH=VALUE",
+                    help="task parameter (e.g. tolerance_px=0.1) or rig value (rig.robot.params.noise_std=2)")
+    args = ap.parse_args(argv)
+    if args.quick:
+        args.runs, args.angles = 1, [90.0]
+    if args.image_size is None:
+        args.image_size = [160, 120] if args.quick else [320, 240]
+    if args.runs < 1:
+        ap.error("--runs must be >= 1")
+    task_params, extra = {}, {}
+    for item in args.set:
+        if "=" not in item:
+            ap.error(f"--set expects KEY=VALUE, got {item!r}")
+        k, v = item.split("=", 1)
+        if k.startswith("rig."):
+            extra[k[4:]] = yaml.safe_load(v)
+        else:
+            task_params[k] = yaml.safe_load(v)
+    if args.replot:
+        runs, doc = load_results(args.out / "results.yaml")
+        print(write_outputs(runs, doc["angles_deg"], doc["forms"], args.out, Path(doc["rig"]), doc["rig_choice"]))
+        return 0
+    if args.rig is None:
+        rig, why = default_rig(args.task)
+    else:
+        rig, why = args.rig, "given with --rig"
+    forms = list(FORMS) if args.form == "both" else [args.form]
+    print(f"rig: {_rel(rig)} ({why}); {args.runs} run(s) x {len(args.angles)} angle(s) x {len(forms)} form(s) "
+          f"at {args.image_size[0]}x{args.image_size[1]}", file=sys.stderr)
+    args.out.mkdir(parents=True, exist_ok=True)
+    runs: list[ScrewdrivingRun] = []
+    for angle in args.angles:
+        for i in range(args.runs):
+            for form in forms:
+                run = drive_once(args.task, rig, args.seed + i, angle, form, args.out / "runs", args.image_size,
+                                 task_params, extra)
+                runs.append(run)
+                errs = [f"{n} {s.position_mm:.3f} mm {s.angle_deg:.3f}°" for n, s in run.screws.items() if s.aligned]
+                print(f"{angle:g}° {form} run {i + 1}/{args.runs} (seed {run.seed}): {run.status} in "
+                      f"{run.wall_s:.1f} s wall ({run.cpu_s:.1f} s CPU), {run.ticks} ticks, "
+                      f"{run.driven}/3 driven; " + "; ".join(errs) + (f" — {run.reason}" if run.reason else ""),
+                      file=sys.stderr)
+    table = write_outputs(runs, args.angles, forms, args.out, rig, why)
+    print(table)
+    ok = sum(r.status == "succeeded" for r in runs)
+    print(f"{ok}/{len(runs)} runs succeeded; {sum(r.driven for r in runs)}/{3 * len(runs)} screws driven; "
+          f"mean wall time per run {np.mean([r.wall_s for r in runs]):.1f} s "
+          f"({np.mean([r.cpu_s for r in runs]):.1f} s CPU); results in {args.out}")
+    return 0 if ok == len(runs) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
