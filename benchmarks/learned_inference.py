@@ -1,6 +1,6 @@
 """Inference time of the learned keypoint detector vs the OpenCV detectors, on the same rendered frames.
 
-    python benchmarks/learned_inference.py [--frames 20] [--weights dissector_keypoints] [--threads 2]
+    python benchmarks/learned_inference.py [--frames 20] [--weights dissector_keypoints] [--threads 1]
                                            [--recipe nominal|randomised] [--seed 7]
 
 Renders `--frames` states of the EXP-1 dissector (both cameras; `nominal` = the rig's cameras,
@@ -52,19 +52,19 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--frames", type=int, default=20, help="rendered states (each = one frame per camera)")
     ap.add_argument("--weights", default="dissector_keypoints")
-    ap.add_argument("--threads", type=int, default=None, help="torch CPU threads (default: torch's)")
+    ap.add_argument("--threads", type=int, default=1, help="torch CPU threads (the plugin's default: 1)")
     ap.add_argument("--recipe", default="nominal", choices=["nominal", "randomised"])
     ap.add_argument("--seed", type=int, default=7)
     args = ap.parse_args(argv)
 
     import torch
     from uibvs_learned.plugin import LearnedKeypoint
-    if args.threads:
-        torch.set_num_threads(args.threads)
+    threads = args.threads or 1
     ds = generate(2 * args.frames, seed=args.seed, recipe=args.recipe, progress=False)
     frames = [Frame(str(c), i, 0.0, img) for i, (img, c) in enumerate(zip(ds.images, ds.cameras))]
     pairs = [[frames[i], frames[i + 1]] for i in range(0, len(frames) - 1, 2)]
-    learned = {k: LearnedKeypoint({"weights": args.weights, "keypoint": k}) for k in ("forceps_tip", "blade_centre")}
+    learned = {k: LearnedKeypoint({"weights": args.weights, "keypoint": k, "threads": threads})
+               for k in ("forceps_tip", "blade_centre")}
     cache = learned["forceps_tip"]._shared.results
 
     def fresh(fn):

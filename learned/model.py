@@ -8,8 +8,9 @@ than the image and puts each keypoint within a few pixels (heatmap stride 8 px);
 96×96 full-resolution crop centred on that estimate and refines it (heatmap stride 2 px). 96 px
 covers the blade's ends (the top edge's middle is defined by both) with room for the coarse
 error; the fine stage is trained on crops centred on the truth plus a random offset of up to
-`CROP_JITTER_PX`, i.e. on the coarse stage's error distribution with margin, and on crops with
-nothing in them, so it also rejects false coarse hits. A second fine pass re-centres the crop.
+`CROP_JITTER_PX` (half of them within ±4 px, as the second pass sees them), i.e. on the coarse
+stage's error distribution with margin, and on crops with nothing or a hidden keypoint in them,
+so it also rejects false coarse hits. A second fine pass re-centres the crop.
 
 Each stage outputs, per keypoint, heatmap logits → softmax → expected pixel (soft-argmax; the
 heatmap cell (i, j) is at input pixel stride·(i, j) + (stride − 1)/2, pixel centres at integers as

@@ -28,7 +28,7 @@ import os
 import platform
 import sys
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Sequence
 
@@ -41,6 +41,13 @@ from .model import (COARSE_DOWNSAMPLE, CROP_JITTER_PX, CROP_SIZE, WORK_SIZE, Key
                     count_parameters, crop_origins, cut_crops, downsample, load_weights, save_weights)
 
 
+LIMITS = ("Trained on renders of the EXP-1 dissector scene only (pybullet TinyRenderer, no lens distortion, "
+          "the scene file of the digest above); errors are against ideal projections of the geometric points. "
+          "Occlusion is learned only roughly: a blade middle behind the thin forceps shaft is usually still "
+          "reported (1-2 px off), and a tip hidden behind the cone or blade is sometimes mistaken for the "
+          "visible end of the shaft. A keypoint whose defining parts leave the image (blade end, forceps "
+          "taper) is meant to be not found. A few gross outliers remain on the randomised set (max column): "
+          "backgrounds of the blade's own hue.")
 TARGET_MEDIAN_PX = 1.0        # issue #6: held-out median and 95th percentile at 320x240
 TARGET_P95_PX = 3.0
 
@@ -354,7 +361,8 @@ def evaluate(model: KeypointModel, ds: KeypointDataset, threshold: float = 0.5, 
         conf.append(r.confidence)
         cpts.append(r.coarse_points)
     pts, conf, cpts = np.concatenate(pts), np.concatenate(conf), np.concatenate(cpts)
-    out = {"images": len(ds), "threshold": threshold, "keypoints": {}}
+    out = {"images": len(ds), "threshold": threshold, "keypoints": {},
+           "data": {k: ds.meta.get(k) for k in ("recipe_name", "seed", "scene_file_sha256")}}
     for k, name in enumerate(model.keypoints):
         vis = ds.visible[:, k]
         err = np.linalg.norm(pts[:, k] - ds.keypoints[:, k], axis=-1)
@@ -367,6 +375,7 @@ def evaluate(model: KeypointModel, ds: KeypointDataset, threshold: float = 0.5, 
             "all_visible": _stats(err[vis]),
             "coarse_all_visible": _stats(cerr[vis]),
             "false_positive_rate": round(float(np.mean(found[~vis])), 4) if (~vis).any() else None,
+            "false_positives": int(np.sum(found[~vis])),
             "hidden": int((~vis).sum()),
         }
     out["inference_ms"] = inference_times(model, ds.images, timing_frames)
@@ -421,7 +430,6 @@ def print_evaluation(name: str, ev: dict, stream=sys.stdout) -> None:
 # -- model card -------------------------------------------------------------------------------------
 def model_card(model: KeypointModel, cfg: TrainConfig, report: dict, data_meta: dict, evaluations: dict,
                weights: Path, data_path: str | None) -> dict:
-    import yaml  # noqa: F401  (the card is written as YAML)
     return {
         "model": weights.stem,
         "description": "Coarse-to-fine heatmap keypoint CNN (uibvs_learned.model): coarse net on the 160x120 "
@@ -447,8 +455,7 @@ def model_card(model: KeypointModel, cfg: TrainConfig, report: dict, data_meta: 
                                f"--recipe {data_meta.get('recipe_name')} --out FILE"},
         "held_out": evaluations,
         "targets": _targets(evaluations),
-        "limits": "Trained on renders of the EXP-1 dissector scene only (pybullet TinyRenderer, no lens "
-                  "distortion); errors are against ideal projections of the geometric points.",
+        "limits": LIMITS,
     }
 
 
@@ -475,17 +482,18 @@ def card_markdown(card: dict) -> str:
         for k, r in ev["keypoints"].items():
             f, a = r["found"], r["all_visible"]
             fr = f"{100 * r['found_rate']:.1f} %" if r["found_rate"] is not None else "—"
-            fp = f"{100 * r['false_positive_rate']:.1f} %" if r["false_positive_rate"] is not None else "—"
-            lines.append(f"| {tname} ({ev['images']} img) | {k} | {r['visible']} | {fr} | "
+            fp = (f"{100 * r['false_positive_rate']:.1f} % ({r.get('false_positives', '?')}/{r['hidden']})"
+                  if r["false_positive_rate"] is not None else "—")
+            d = ev.get("data") or {}
+            lines.append(f"| {tname} ({ev['images']} img, {d.get('recipe_name', '?')}, seed {d.get('seed', '?')}) | {k} | {r['visible']} | {fr} | "
                          f"{f.get('median_px', '—')} | {f.get('p95_px', '—')} | {f.get('max_px', '—')} | "
                          f"{a.get('median_px', '—')} / {a.get('p95_px', '—')} | {fp} |")
     lines += ["", "## Inference time (CPU)", ""]
     for tname, ev in card["held_out"].items():
         t = ev["inference_ms"]
         lines.append(f"- {tname}: {t['frame']} ms per frame, {t['pair']} ms per frame pair (batch of 2), "
-                     f"{t['threads']} threads, machine load {t.get('machine_load_1min')} "
-                     "(`python benchmarks/learned_inference.py` for a comparison with the OpenCV detectors)")
-        break
+                     f"{t['threads']} thread(s), machine load {t.get('machine_load_1min')}")
+    lines.append("- `python benchmarks/learned_inference.py` compares with the OpenCV detectors on the same frames")
     lines += ["", "## Limits", "", card["limits"], ""]
     return "\n".join(lines)
 
@@ -506,6 +514,7 @@ def update_card(weights: Path, evaluations: dict) -> tuple[Path, Path]:
     card = yaml.safe_load(y.read_text())
     card["held_out"] = evaluations
     card["targets"] = _targets(evaluations)
+    card["limits"] = LIMITS
     return write_card(card, weights)
 
 

@@ -17,8 +17,10 @@ numbers, about 8× less CPU time.
 
 Errors, per screw, at the aligned pose stored before driving (`store_joints` label screwN):
 position = |tool tip − screw head| (mm), angle = ∠(tool axis, screw axis) (deg); a screw counts as
-driven when the world says it went home. Runs are paired: run i uses seed `--seed` + i at every
-angle and with both forms.
+driven when the world says it went home. Also per screw: the axis error after the first (far)
+alignment, where the stand-off is (distance from the screw axis) and how far the approach path
+leaves the axis. Runs are paired: run i uses seed `--seed` + i at every angle and with both
+forms.
 
 Writes into OUT: `table.md` (Table II: error mean/std per angle, screws driven, failures with
 their reasons, signed-vs-energy comparison, wall time per run), `results.yaml` (every run and
@@ -81,6 +83,8 @@ class ScrewResult:
     far_angle_deg: float = float("nan")   # axis error after the first (far) alignment
     standoff_off_axis_mm: float = float("nan")   # stand-off tip's distance from the screw axis line
     standoff_height_mm: float = float("nan")     # ... and how far up the axis from the head
+    approach_off_axis_mm: float = float("nan")   # farthest the tip left the axis line while approaching
+    approach_last5_off_axis_mm: float = float("nan")   # ... within the last 5 mm above the head
     driven: bool = False                  # driven home (world's ground truth at the end)
     depth_mm: float = 0.0
     ticks: dict = field(default_factory=dict)    # phase → ticks (orientation: "align far", "align near")
@@ -142,13 +146,21 @@ def evaluate_run(run_dir: Path, final_truth: dict | None) -> dict[str, ScrewResu
         far = [i for i, leaf in enumerate(leaves) if leaf == f"align {screw} far"]
         if far and alpha is not None:
             res.far_angle_deg = _axis_error_deg(alpha[far[-1]], beta[far[-1]], t["axis"])
-        back = [i for i, leaf in enumerate(leaves) if leaf == f"back off {screw}"]
-        if back and "x_mm" in data.ticks:
-            tip = np.array([data.ticks[c][back[-1]] for c in ("x_mm", "y_mm", "z_mm")])
-            v = tip - np.array(t.get("start_head_mm", t["head_mm"]))
+        if "x_mm" in data.ticks:
+            tips = np.column_stack([data.ticks[c] for c in ("x_mm", "y_mm", "z_mm")])
             u = np.asarray(t["axis"], dtype=float)
-            res.standoff_height_mm = float(v @ u)
-            res.standoff_off_axis_mm = float(np.linalg.norm(v - (v @ u) * u))
+            v = tips - np.array(t.get("start_head_mm", t["head_mm"]))
+            height = v @ u
+            off = np.linalg.norm(v - np.outer(height, u), axis=1)
+            back = [i for i, leaf in enumerate(leaves) if leaf == f"back off {screw}"]
+            if back:
+                res.standoff_height_mm, res.standoff_off_axis_mm = float(height[back[-1]]), float(off[back[-1]])
+            near = np.array([leaf == f"approach {screw}" for leaf in leaves])
+            if near.any():
+                res.approach_off_axis_mm = float(off[near].max())
+                last = near & (height < 5.0)
+                if last.any():
+                    res.approach_last5_off_axis_mm = float(off[last].max())
         if screw in stored:
             v = stored[screw]["values"]
             # Before this screw is driven its head is where the run started (truth at the start).
@@ -275,9 +287,11 @@ def table_markdown(runs: list[ScrewdrivingRun], angles, forms) -> str:
 
     lines += ["Orientation feature: signed vs the paper's energy (mean over aligned screws; ticks include "
               "the Jacobian probe; far = first alignment, near = with the tip on the head; stand-off = where the "
-              "tip backed off to, its distance from the screw axis)", "",
+              "tip backed off to, its distance from the screw axis; approach = farthest the tip left the axis on the "
+              "way from the stand-off to the head, overall / within 5 mm of the head)", "",
               "| angle | form | runs ok | position mm | angle deg | angle after far pass deg | ticks align far "
-              "| ticks align near | stand-off off axis mm | ticks per run |", "|---|---|---|---|---|---|---|---|---|---|"]
+              "| ticks align near | stand-off off axis mm | approach off axis mm | ticks per run |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for a in angles:
         for form in forms:
             rs = _sel(runs, a, form)
@@ -293,6 +307,8 @@ def table_markdown(runs: list[ScrewdrivingRun], angles, forms) -> str:
                          f"| {mean([s.ticks.get('align far', np.nan) for s in ss], '{:.0f}')} "
                          f"| {mean([s.ticks.get('align near', np.nan) for s in ok], '{:.0f}')} "
                          f"| {mean([s.standoff_off_axis_mm for s in ss], '{:.3f}')} "
+                         f"| {mean([s.approach_off_axis_mm for s in ss], '{:.2f}')} / "
+                         f"{mean([s.approach_last5_off_axis_mm for s in ss], '{:.2f}')} "
                          f"| {mean([r.ticks for r in rs], '{:.0f}')} |")
     walls, cpus = [r.wall_s for r in runs], [r.cpu_s for r in runs]
     sizes = sorted({tuple(r.image_size) for r in runs})
@@ -398,13 +414,16 @@ def _plain(run: ScrewdrivingRun) -> dict:
     return d
 
 
-def write_outputs(runs: list[ScrewdrivingRun], angles, forms, out: Path, rig: Path, rig_why: str) -> str:
+def write_outputs(runs: list[ScrewdrivingRun], angles, forms, out: Path, rig: Path, rig_why: str,
+                  settings: list[str] | None = None) -> str:
+    """table.md, results.yaml and the plots; `settings` are the --set overrides the runs used."""
     table = table_markdown(runs, angles, forms)
-    header = (f"EXP-2 screwdriving, rig `{_rel(rig)}` ({rig_why}), task `{_rel(DEFAULT_TASK)}`.\n"
+    sets = "; with " + ", ".join(f"`{x}`" for x in settings) if settings else ""
+    header = (f"EXP-2 screwdriving, rig `{_rel(rig)}` ({rig_why}), task `{_rel(DEFAULT_TASK)}`{sets}.\n"
               "Error = stored aligned pose − ground truth (tip vs head in mm, tool axis vs screw axis in deg).\n\n")
     (out / "table.md").write_text(header + table)
-    doc = {"rig": str(rig), "rig_choice": rig_why, "angles_deg": [float(a) for a in angles], "forms": list(forms),
-           "runs": [_plain(r) for r in runs]}
+    doc = {"rig": str(rig), "rig_choice": rig_why, "settings": list(settings or []),
+           "angles_deg": [float(a) for a in angles], "forms": list(forms), "runs": [_plain(r) for r in runs]}
     (out / "results.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
     if runs:
         scatter_plot(runs, out)
@@ -414,8 +433,9 @@ def write_outputs(runs: list[ScrewdrivingRun], angles, forms, out: Path, rig: Pa
     return table
 
 
-def load_results(path: Path) -> tuple[list[ScrewdrivingRun], dict]:
-    """Runs (and the header) of a results.yaml written by this experiment."""
+def load_results(path: Path, reevaluate: bool = True) -> tuple[list[ScrewdrivingRun], dict]:
+    """Runs (and the header) of a results.yaml written by this experiment; with `reevaluate`, the
+    per-screw figures are computed again from each run folder that is still there."""
     doc = yaml.safe_load(Path(path).read_text())
     runs = []
     for d in doc.get("runs", []):
@@ -423,7 +443,11 @@ def load_results(path: Path) -> tuple[list[ScrewdrivingRun], dict]:
         d.pop("screws_driven", None)
         d.setdefault("cpu_s", float("nan"))         # not recorded by the first version
         screws = {k: ScrewResult(**v) for k, v in (d.pop("screws", None) or {}).items()}
-        runs.append(ScrewdrivingRun(**d, screws=screws))
+        run = ScrewdrivingRun(**d, screws=screws)
+        final = Path(run.run_dir) / "final_state.yaml"
+        if reevaluate and final.is_file():
+            run.screws = evaluate_run(Path(run.run_dir), yaml.safe_load(final.read_text()))
+        runs.append(run)
     return runs, doc
 
 
@@ -450,7 +474,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=Path("results/exp2"))
     ap.add_argument("--quick", action="store_true", help="smoke run: 1 run at 90° (160×120 unless --image-size)")
     ap.add_argument("--replot", action="store_true",
-                    help="rewrite table.md and the plots from OUT/results.yaml without running anything")
+                    help="rewrite table.md, results.yaml and the plots from OUT/results.yaml and the run "
+                         "folders, without running anything")
     ap.add_argument("--set", action="append", default=[], metavar="[rig.]PATH=VALUE",
                     help="task parameter (e.g. tolerance_px=0.1) or rig value (rig.robot.params.noise_std=2)")
     args = ap.parse_args(argv)
@@ -470,8 +495,9 @@ def main(argv: list[str] | None = None) -> int:
         else:
             task_params[k] = yaml.safe_load(v)
     if args.replot:
-        runs, doc = load_results(args.out / "results.yaml")
-        print(write_outputs(runs, doc["angles_deg"], doc["forms"], args.out, Path(doc["rig"]), doc["rig_choice"]))
+        runs, doc = load_results(args.out / "results.yaml")        # re-evaluated from the run folders
+        print(write_outputs(runs, doc["angles_deg"], doc["forms"], args.out, Path(doc["rig"]), doc["rig_choice"],
+                            doc.get("settings")))
         return 0
     if args.rig is None:
         rig, why = default_rig(args.task)
@@ -493,7 +519,7 @@ def main(argv: list[str] | None = None) -> int:
                       f"{run.wall_s:.1f} s wall ({run.cpu_s:.1f} s CPU), {run.ticks} ticks, "
                       f"{run.driven}/3 driven; " + "; ".join(errs) + (f" — {run.reason}" if run.reason else ""),
                       file=sys.stderr)
-    table = write_outputs(runs, args.angles, forms, args.out, rig, why)
+    table = write_outputs(runs, args.angles, forms, args.out, rig, why, args.set)
     print(table)
     ok = sum(r.status == "succeeded" for r in runs)
     print(f"{ok}/{len(runs)} runs succeeded; {sum(r.driven for r in runs)}/{3 * len(runs)} screws driven; "

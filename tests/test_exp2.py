@@ -63,6 +63,9 @@ def test_rendered_screw_is_aligned_from_a_stand_off_on_its_axis_and_driven_home(
     # the stand-off (end of "back off") is on the screw axis, ~100 mm above the head (and the
     # experiment's metric says the same as the run folder)
     assert s.standoff_off_axis_mm < 0.5 and 90.0 < s.standoff_height_mm < 110.0
+    # the approach is a point servo (straight in the images); the simulated arm brakes each tool
+    # coordinate on its own, so a tilted screw's approach bows off the axis, but it comes in on it
+    assert s.approach_off_axis_mm < 12.0 and s.approach_last5_off_axis_mm < 2.5
     data = load_run(run.run_dir)
     leaves = list(data.ticks["leaf"])
     i = max(k for k, leaf in enumerate(leaves) if leaf == "back off screw2")

@@ -3,10 +3,11 @@ loss, weight-file errors, "not found" without the object, batching, the YOLO box
 nothing imports torch before a learned detector is built."""
 from __future__ import annotations
 
-import importlib.machinery
+import importlib.util
 import subprocess
 import sys
 import types
+from importlib.machinery import ModuleSpec
 
 import numpy as np
 import pytest
@@ -142,7 +143,6 @@ def test_yolo_box_centre_adapter(tmp_path, monkeypatch):
         YoloBoxCentre({"weights": str(tmp_path / "best.pt")})
     weights = tmp_path / "best.pt"
     weights.write_bytes(b"user weights")
-    import importlib.util
     real_find_spec = importlib.util.find_spec
     monkeypatch.setattr(importlib.util, "find_spec",
                         lambda name, *a: None if name in ("ultralytics", "yolov5") else real_find_spec(name, *a))
@@ -171,7 +171,7 @@ def test_yolo_box_centre_adapter(tmp_path, monkeypatch):
 
     fake = types.ModuleType("ultralytics")
     fake.YOLO = FakeYOLO
-    fake.__spec__ = importlib.machinery.ModuleSpec("ultralytics", None)
+    fake.__spec__ = ModuleSpec("ultralytics", None)
     monkeypatch.setitem(sys.modules, "ultralytics", fake)
     det = YoloBoxCentre({"weights": str(weights), "class_name": "screw_head", "confidence_threshold": 0.5})
     img = np.zeros((64, 64, 3), np.uint8)

@@ -156,6 +156,7 @@ held_out:
           p95_px: 5.595
           max_px: 44.475
         false_positive_rate: 0.0152
+        false_positives: 3
         hidden: 197
       blade_centre:
         visible: 516
@@ -176,13 +177,18 @@ held_out:
           p95_px: 4.633
           max_px: 80.638
         false_positive_rate: 0.0595
+        false_positives: 5
         hidden: 84
+    data:
+      recipe_name: randomised
+      seed: 1000
+      scene_file_sha256: 503dd708fc4a3b51
     inference_ms:
-      frame: 708.94
-      pair: 1177.34
-      threads: 2
+      frame: 27.62
+      pair: 35.16
+      threads: 1
       frames_timed: 40
-      machine_load_1min: 2.9
+      machine_load_1min: 4.32
   test_nominal:
     images: 300
     threshold: 0.5
@@ -206,6 +212,7 @@ held_out:
           p95_px: 2.111
           max_px: 5.686
         false_positive_rate: 0.3
+        false_positives: 3
         hidden: 10
       blade_centre:
         visible: 294
@@ -226,13 +233,18 @@ held_out:
           p95_px: 1.934
           max_px: 5.657
         false_positive_rate: 0.8333
+        false_positives: 5
         hidden: 6
+    data:
+      recipe_name: nominal
+      seed: 2000
+      scene_file_sha256: 503dd708fc4a3b51
     inference_ms:
-      frame: 841.5
-      pair: 892.61
-      threads: 2
+      frame: 23.87
+      pair: 38.38
+      threads: 1
       frames_timed: 40
-      machine_load_1min: 3.04
+      machine_load_1min: 4.43
 targets:
   median_px: 1.0
   p95_px: 3.0

@@ -1,5 +1,6 @@
 rig: rigs/screwcell_rendered_truth.yaml
 rig_choice: given with --rig
+settings: []
 angles_deg:
 - 30.0
 - 60.0
@@ -33,8 +34,10 @@ runs:
       - 0.015353480489793014
       - 0.07748873817112667
       far_angle_deg: 3.08968748686249
-      standoff_off_axis_mm: 0.17351154301365557
+      standoff_off_axis_mm: 0.17351154301365554
       standoff_height_mm: 100.0185348282244
+      approach_off_axis_mm: 2.7971893110001966
+      approach_last5_off_axis_mm: 0.3964091799308977
       driven: true
       depth_mm: 4.5
       ticks:
@@ -58,6 +61,8 @@ runs:
       far_angle_deg: 3.3753879122079242
       standoff_off_axis_mm: 0.1776138409142388
       standoff_height_mm: 99.8267357431349
+      approach_off_axis_mm: 8.637888435020844
+      approach_last5_off_axis_mm: 1.8190204828350685
       driven: true
       depth_mm: 4.5
       ticks:
@@ -81,6 +86,8 @@ runs:
       far_angle_deg: 5.81481888242413
       standoff_off_axis_mm: 0.11594434318412515
       standoff_height_mm: 99.86149213327263
+      approach_off_axis_mm: 8.382828823808559
+      approach_last5_off_axis_mm: 1.4327610899646472
       driven: true
       depth_mm: 4.5
       ticks:
@@ -117,8 +124,10 @@ runs:
       - 0.01535321702993997
       - 0.0774869114454475
       far_angle_deg: 3.2000972327780124
-      standoff_off_axis_mm: 0.13139351996857096
+      standoff_off_axis_mm: 0.131393519968571
       standoff_height_mm: 100.01850893415073
+      approach_off_axis_mm: 2.792527782487231
+      approach_last5_off_axis_mm: 0.3964055824975046
       driven: true
       depth_mm: 4.5
       ticks:
@@ -142,6 +151,8 @@ runs:
       far_angle_deg: 3.356780457983606
       standoff_off_axis_mm: 0.2765046361635498
       standoff_height_mm: 99.82931875669027
+      approach_off_axis_mm: 8.612698751557359
+      approach_last5_off_axis_mm: 1.8078513864677583
       driven: true
       depth_mm: 4.5
       ticks:
@@ -165,6 +176,8 @@ runs:
       far_angle_deg: 5.770440925123899
       standoff_off_axis_mm: 0.09014056348416423
       standoff_height_mm: 99.86134609370717
+      approach_off_axis_mm: 8.37759250200062
+      approach_last5_off_axis_mm: 1.431476609336471
       driven: true
       depth_mm: 4.5
       ticks:
@@ -203,6 +216,8 @@ runs:
       far_angle_deg: 1.9983329503158866
       standoff_off_axis_mm: 0.0619850215294964
       standoff_height_mm: 100.33727932516197
+      approach_off_axis_mm: 1.9323289154973768
+      approach_last5_off_axis_mm: 0.2613855244302055
       driven: true
       depth_mm: 4.5
       ticks:
@@ -226,6 +241,8 @@ runs:
       far_angle_deg: 3.3590107614095666
       standoff_off_axis_mm: 0.18352866316507774
       standoff_height_mm: 99.8236427976533
+      approach_off_axis_mm: 8.637959937911075
+      approach_last5_off_axis_mm: 1.817881944069749
       driven: true
       depth_mm: 4.5
       ticks:
@@ -249,6 +266,8 @@ runs:
       far_angle_deg: 5.814649324610993
       standoff_off_axis_mm: 0.1154035715952369
       standoff_height_mm: 99.8619969582695
+      approach_off_axis_mm: 8.38266084631926
+      approach_last5_off_axis_mm: 1.432869107250534
       driven: true
       depth_mm: 4.5
       ticks:
@@ -285,8 +304,10 @@ runs:
       - 0.009241435745792614
       - 0.0910267303003991
       far_angle_deg: 1.8340199396741725
-      standoff_off_axis_mm: 0.08863399864520577
+      standoff_off_axis_mm: 0.08863399864520576
       standoff_height_mm: 100.33725427182179
+      approach_off_axis_mm: 1.9333389421810925
+      approach_last5_off_axis_mm: 0.2613811788606525
       driven: true
       depth_mm: 4.5
       ticks:
@@ -310,6 +331,8 @@ runs:
       far_angle_deg: 3.368215771812384
       standoff_off_axis_mm: 0.2829756193950839
       standoff_height_mm: 99.83110795484546
+      approach_off_axis_mm: 8.612779943459012
+      approach_last5_off_axis_mm: 1.8084619342726291
       driven: true
       depth_mm: 4.5
       ticks:
@@ -333,6 +356,8 @@ runs:
       far_angle_deg: 5.7578181297168705
       standoff_off_axis_mm: 0.08832021096420667
       standoff_height_mm: 99.8621335395092
+      approach_off_axis_mm: 8.375659130845929
+      approach_last5_off_axis_mm: 1.4314396940884697
       driven: true
       depth_mm: 4.5
       ticks:
@@ -371,6 +396,8 @@ runs:
       far_angle_deg: 3.7123452949400084
       standoff_off_axis_mm: 0.2538730354082096
       standoff_height_mm: 99.81803593301603
+      approach_off_axis_mm: 3.213221380987748
+      approach_last5_off_axis_mm: 0.45908157763185986
       driven: true
       depth_mm: 4.5
       ticks:
@@ -394,6 +421,8 @@ runs:
       far_angle_deg: 3.3704520848905237
       standoff_off_axis_mm: 0.18528765448096327
       standoff_height_mm: 99.82325134553925
+      approach_off_axis_mm: 8.636056123054859
+      approach_last5_off_axis_mm: 1.8181759113034632
       driven: true
       depth_mm: 4.5
       ticks:
@@ -415,8 +444,10 @@ runs:
       - 0.021313923614421526
       - 0.06986211023924227
       far_angle_deg: 5.814715634754333
-      standoff_off_axis_mm: 0.11504949504759503
+      standoff_off_axis_mm: 0.11504949504759504
       standoff_height_mm: 99.86231919666699
+      approach_off_axis_mm: 8.382529896238802
+      approach_last5_off_axis_mm: 1.4329344894408367
       driven: true
       depth_mm: 4.5
       ticks:
@@ -455,6 +486,8 @@ runs:
       far_angle_deg: 3.5969555402103
       standoff_off_axis_mm: 0.33362604188513834
       standoff_height_mm: 99.81795207562172
+      approach_off_axis_mm: 3.21378366960541
+      approach_last5_off_axis_mm: 0.4590559576462314
       driven: true
       depth_mm: 4.5
       ticks:
@@ -478,6 +511,8 @@ runs:
       far_angle_deg: 3.3583865578495273
       standoff_off_axis_mm: 0.2808645537438532
       standoff_height_mm: 99.82966660037592
+      approach_off_axis_mm: 8.608537560163304
+      approach_last5_off_axis_mm: 1.807666140585575
       driven: true
       depth_mm: 4.5
       ticks:
@@ -501,6 +536,8 @@ runs:
       far_angle_deg: 5.770607725776162
       standoff_off_axis_mm: 0.08969854964879828
       standoff_height_mm: 99.8615121851673
+      approach_off_axis_mm: 8.377534347726437
+      approach_last5_off_axis_mm: 1.4315054310838176
       driven: true
       depth_mm: 4.5
       ticks:
@@ -539,6 +576,8 @@ runs:
       far_angle_deg: 2.8134859958460186
       standoff_off_axis_mm: 0.17499605747376992
       standoff_height_mm: 100.0943244201896
+      approach_off_axis_mm: 2.059466586457216
+      approach_last5_off_axis_mm: 0.29150318129158515
       driven: true
       depth_mm: 4.5
       ticks:
@@ -562,6 +601,8 @@ runs:
       far_angle_deg: 2.7950535172866062
       standoff_off_axis_mm: 0.16221899486047522
       standoff_height_mm: 99.8277772092913
+      approach_off_axis_mm: 8.060903740514107
+      approach_last5_off_axis_mm: 1.708810695805727
       driven: true
       depth_mm: 4.5
       ticks:
@@ -585,6 +626,8 @@ runs:
       far_angle_deg: 4.931049714218396
       standoff_off_axis_mm: 0.20240836618169764
       standoff_height_mm: 99.80076583254406
+      approach_off_axis_mm: 7.245805203009495
+      approach_last5_off_axis_mm: 1.2198421066918825
       driven: true
       depth_mm: 4.5
       ticks:
@@ -623,6 +666,8 @@ runs:
       far_angle_deg: 2.78855960580207
       standoff_off_axis_mm: 0.1242010431089991
       standoff_height_mm: 100.09429324888703
+      approach_off_axis_mm: 2.0574009831341957
+      approach_last5_off_axis_mm: 0.2915089911003759
       driven: true
       depth_mm: 4.5
       ticks:
@@ -646,6 +691,8 @@ runs:
       far_angle_deg: 2.8049145570930096
       standoff_off_axis_mm: 0.15968283210716724
       standoff_height_mm: 99.82590821381758
+      approach_off_axis_mm: 8.056055704945237
+      approach_last5_off_axis_mm: 1.7061843383497755
       driven: true
       depth_mm: 4.5
       ticks:
@@ -669,6 +716,8 @@ runs:
       far_angle_deg: 4.87187921132345
       standoff_off_axis_mm: 0.19100073154556965
       standoff_height_mm: 99.79885341206302
+      approach_off_axis_mm: 7.241601168334376
+      approach_last5_off_axis_mm: 1.2187442873548928
       driven: true
       depth_mm: 4.5
       ticks:
@@ -707,6 +756,8 @@ runs:
       far_angle_deg: 1.812762307595772
       standoff_off_axis_mm: 0.030631495624558108
       standoff_height_mm: 100.32922864347944
+      approach_off_axis_mm: 1.5894587339900372
+      approach_last5_off_axis_mm: 0.21509617275231174
       driven: true
       depth_mm: 4.5
       ticks:
@@ -730,6 +781,8 @@ runs:
       far_angle_deg: 2.801388951634288
       standoff_off_axis_mm: 0.1731045260018199
       standoff_height_mm: 99.82224480969288
+      approach_off_axis_mm: 8.061733242783996
+      approach_last5_off_axis_mm: 1.7071353678070602
       driven: true
       depth_mm: 4.5
       ticks:
@@ -753,6 +806,8 @@ runs:
       far_angle_deg: 4.9307344529386565
       standoff_off_axis_mm: 0.20079809040768531
       standoff_height_mm: 99.80195537525933
+      approach_off_axis_mm: 7.245346204226789
+      approach_last5_off_axis_mm: 1.220062486214968
       driven: true
       depth_mm: 4.5
       ticks:
@@ -791,6 +846,8 @@ runs:
       far_angle_deg: 1.7496660188531181
       standoff_off_axis_mm: 0.04704932116884823
       standoff_height_mm: 100.32927048392767
+      approach_off_axis_mm: 1.585571564813269
+      approach_last5_off_axis_mm: 0.21508950934483145
       driven: true
       depth_mm: 4.5
       ticks:
@@ -814,6 +871,8 @@ runs:
       far_angle_deg: 2.812382207769931
       standoff_off_axis_mm: 0.16498847002318612
       standoff_height_mm: 99.82373302587914
+      approach_off_axis_mm: 8.055982250683705
+      approach_last5_off_axis_mm: 1.7054101321670252
       driven: true
       depth_mm: 4.5
       ticks:
@@ -837,6 +896,8 @@ runs:
       far_angle_deg: 4.874829593518848
       standoff_off_axis_mm: 0.18160179200547258
       standoff_height_mm: 99.79949433516018
+      approach_off_axis_mm: 7.238967194801998
+      approach_last5_off_axis_mm: 1.2184393932594655
       driven: true
       depth_mm: 4.5
       ticks:
@@ -875,6 +936,8 @@ runs:
       far_angle_deg: 3.3342803866817374
       standoff_off_axis_mm: 0.24506344768686178
       standoff_height_mm: 99.83612017165558
+      approach_off_axis_mm: 2.2181398548436917
+      approach_last5_off_axis_mm: 0.309542490684802
       driven: true
       depth_mm: 4.5
       ticks:
@@ -898,6 +961,8 @@ runs:
       far_angle_deg: 2.7918578020724993
       standoff_off_axis_mm: 0.15888381451164688
       standoff_height_mm: 99.82943653412939
+      approach_off_axis_mm: 8.06108507100113
+      approach_last5_off_axis_mm: 1.7094204191586493
       driven: true
       depth_mm: 4.5
       ticks:
@@ -919,8 +984,10 @@ runs:
       - 0.013567815387084181
       - 0.06924516409618775
       far_angle_deg: 4.93116532771796
-      standoff_off_axis_mm: 0.20287364978205522
+      standoff_off_axis_mm: 0.20287364978205524
       standoff_height_mm: 99.80042113937607
+      approach_off_axis_mm: 7.245936241800851
+      approach_last5_off_axis_mm: 1.2197779170877474
       driven: true
       depth_mm: 4.5
       ticks:
@@ -959,6 +1026,8 @@ runs:
       far_angle_deg: 3.394316711864327
       standoff_off_axis_mm: 0.3432291763165125
       standoff_height_mm: 99.83604989363954
+      approach_off_axis_mm: 2.2274525697859033
+      approach_last5_off_axis_mm: 0.3095463384904313
       driven: true
       depth_mm: 4.5
       ticks:
@@ -982,6 +1051,8 @@ runs:
       far_angle_deg: 2.809034610181676
       standoff_off_axis_mm: 0.14745786735677596
       standoff_height_mm: 99.83347743725298
+      approach_off_axis_mm: 8.05407908763962
+      approach_last5_off_axis_mm: 1.708242077684919
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1005,6 +1076,8 @@ runs:
       far_angle_deg: 4.872540187729966
       standoff_off_axis_mm: 0.09041272517666292
       standoff_height_mm: 99.87203332971983
+      approach_off_axis_mm: 7.213724612863526
+      approach_last5_off_axis_mm: 1.2327898732338407
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1043,6 +1116,8 @@ runs:
       far_angle_deg: 2.3359307763704154
       standoff_off_axis_mm: 0.07000331928471311
       standoff_height_mm: 100.11964968995855
+      approach_off_axis_mm: 1.0317415396170029
+      approach_last5_off_axis_mm: 0.15617628074977327
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1066,6 +1141,8 @@ runs:
       far_angle_deg: 1.8486139167154267
       standoff_off_axis_mm: 0.16854243766849714
       standoff_height_mm: 99.82407850711049
+      approach_off_axis_mm: 7.092845119888972
+      approach_last5_off_axis_mm: 1.5242693304186616
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1089,6 +1166,8 @@ runs:
       far_angle_deg: 3.526593595104334
       standoff_off_axis_mm: 0.16978998359726266
       standoff_height_mm: 99.8371135484832
+      approach_off_axis_mm: 5.223685850727664
+      approach_last5_off_axis_mm: 0.9004443341018806
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1127,6 +1206,8 @@ runs:
       far_angle_deg: 2.244892580985817
       standoff_off_axis_mm: 0.04048173918886161
       standoff_height_mm: 100.11961473125837
+      approach_off_axis_mm: 1.032125731445671
+      approach_last5_off_axis_mm: 0.15618900404282393
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1148,8 +1229,10 @@ runs:
       - -0.0015785134577157578
       - 0.0507550950702651
       far_angle_deg: 1.9869299410933745
-      standoff_off_axis_mm: 0.12608822806956677
-      standoff_height_mm: 99.82220135322551
+      standoff_off_axis_mm: 0.1260882280695667
+      standoff_height_mm: 99.8222013532255
+      approach_off_axis_mm: 7.087562205327509
+      approach_last5_off_axis_mm: 1.5215653994444698
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1173,6 +1256,8 @@ runs:
       far_angle_deg: 3.679657533974125
       standoff_off_axis_mm: 0.2476192246492151
       standoff_height_mm: 99.83206090015588
+      approach_off_axis_mm: 5.246226823126203
+      approach_last5_off_axis_mm: 0.9022827591511656
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1211,6 +1296,8 @@ runs:
       far_angle_deg: 1.4911134906533619
       standoff_off_axis_mm: 0.013491147779456114
       standoff_height_mm: 100.31601836926959
+      approach_off_axis_mm: 1.1300558731347563
+      approach_last5_off_axis_mm: 0.1556871450174333
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1234,6 +1321,8 @@ runs:
       far_angle_deg: 1.8577735907775121
       standoff_off_axis_mm: 0.17368561038658212
       standoff_height_mm: 99.82149503580696
+      approach_off_axis_mm: 7.097553669920461
+      approach_last5_off_axis_mm: 1.5239097067397311
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1257,6 +1346,8 @@ runs:
       far_angle_deg: 3.5263385162254415
       standoff_off_axis_mm: 0.16922146544099578
       standoff_height_mm: 99.8374680829983
+      approach_off_axis_mm: 5.223577182817805
+      approach_last5_off_axis_mm: 0.9004977485788306
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1295,6 +1386,8 @@ runs:
       far_angle_deg: 1.4743414616728205
       standoff_off_axis_mm: 0.04478793129204043
       standoff_height_mm: 100.31597330569639
+      approach_off_axis_mm: 1.1206882588490783
+      approach_last5_off_axis_mm: 0.15566561984383256
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1318,6 +1411,8 @@ runs:
       far_angle_deg: 1.994117840340192
       standoff_off_axis_mm: 0.12218509990482317
       standoff_height_mm: 99.82414420549011
+      approach_off_axis_mm: 7.091154143980952
+      approach_last5_off_axis_mm: 1.5221798938015396
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1341,6 +1436,8 @@ runs:
       far_angle_deg: 3.6785664060157637
       standoff_off_axis_mm: 0.12841908536104701
       standoff_height_mm: 99.83343575550117
+      approach_off_axis_mm: 5.210291063387017
+      approach_last5_off_axis_mm: 0.8981223758362996
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1377,8 +1474,10 @@ runs:
       - 0.0016506482018741053
       - 0.04958347169821309
       far_angle_deg: 2.733213188479017
-      standoff_off_axis_mm: 0.24458311607052982
+      standoff_off_axis_mm: 0.24458311607052985
       standoff_height_mm: 99.86352779165054
+      approach_off_axis_mm: 0.43460773851524276
+      approach_last5_off_axis_mm: 0.05739172730626886
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1402,6 +1501,8 @@ runs:
       far_angle_deg: 1.8443933155424839
       standoff_off_axis_mm: 0.2594563040176812
       standoff_height_mm: 99.78688406762244
+      approach_off_axis_mm: 7.094334464865237
+      approach_last5_off_axis_mm: 1.5155339048204384
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1425,6 +1526,8 @@ runs:
       far_angle_deg: 3.5251078602716013
       standoff_off_axis_mm: 0.15736070734104884
       standoff_height_mm: 99.84451263699945
+      approach_off_axis_mm: 5.220911645629665
+      approach_last5_off_axis_mm: 0.9014830696600827
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1463,6 +1566,8 @@ runs:
       far_angle_deg: 2.7286277456625556
       standoff_off_axis_mm: 0.29519139855746346
       standoff_height_mm: 99.8635142813284
+      approach_off_axis_mm: 0.4534793912992787
+      approach_last5_off_axis_mm: 0.0574154315662171
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1486,6 +1591,8 @@ runs:
       far_angle_deg: 1.9831930363406194
       standoff_off_axis_mm: 0.19122930062370688
       standoff_height_mm: 99.79402558106624
+      approach_off_axis_mm: 7.088072769958478
+      approach_last5_off_axis_mm: 1.514985043130369
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1509,6 +1616,8 @@ runs:
       far_angle_deg: 3.676837034120164
       standoff_off_axis_mm: 0.14309185242001685
       standoff_height_mm: 99.83933595328871
+      approach_off_axis_mm: 5.215452778866756
+      approach_last5_off_axis_mm: 0.8998495821520035
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1547,6 +1656,8 @@ runs:
       far_angle_deg: 1.6813080084429999
       standoff_off_axis_mm: 0.02380069064113122
       standoff_height_mm: 100.24457113103517
+      approach_off_axis_mm: 2.3428483500358888
+      approach_last5_off_axis_mm: 0.2868630413181866
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1568,8 +1679,10 @@ runs:
       - 0.013872059649123969
       - 0.05241377474636266
       far_angle_deg: 0.5012099267893594
-      standoff_off_axis_mm: 0.34126281257396296
+      standoff_off_axis_mm: 0.3412628125739629
       standoff_height_mm: 99.78487486048914
+      approach_off_axis_mm: 5.767153459447426
+      approach_last5_off_axis_mm: 1.2559098274622447
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1593,6 +1706,8 @@ runs:
       far_angle_deg: 1.5915254537007222
       standoff_off_axis_mm: 0.3627209408793964
       standoff_height_mm: 99.79020129199115
+      approach_off_axis_mm: 3.3252969224245996
+      approach_last5_off_axis_mm: 0.4855538565293157
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1631,6 +1746,8 @@ runs:
       far_angle_deg: 1.9747343794407837
       standoff_off_axis_mm: 0.0664622967908675
       standoff_height_mm: 100.24455125847919
+      approach_off_axis_mm: 2.33515835063356
+      approach_last5_off_axis_mm: 0.2868449077391879
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1654,6 +1771,8 @@ runs:
       far_angle_deg: 0.5249125597666913
       standoff_off_axis_mm: 0.4303105064282508
       standoff_height_mm: 99.77824338615339
+      approach_off_axis_mm: 5.790614582311784
+      approach_last5_off_axis_mm: 1.2636562906467548
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1677,6 +1796,8 @@ runs:
       far_angle_deg: 1.4202420718939321
       standoff_off_axis_mm: 0.41689900798818075
       standoff_height_mm: 99.79867313331411
+      approach_off_axis_mm: 3.339016557577308
+      approach_last5_off_axis_mm: 0.4877630405308058
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1713,8 +1834,10 @@ runs:
       - -0.005282799833949525
       - 0.06869811681272608
       far_angle_deg: 1.0864532513679472
-      standoff_off_axis_mm: 0.016997409079622244
+      standoff_off_axis_mm: 0.016997409079622248
       standoff_height_mm: 100.29800504003666
+      approach_off_axis_mm: 1.4415672981250136
+      approach_last5_off_axis_mm: 0.18219711062185415
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1738,6 +1861,8 @@ runs:
       far_angle_deg: 0.5046669148477645
       standoff_off_axis_mm: 0.35368831348523655
       standoff_height_mm: 99.78065610506155
+      approach_off_axis_mm: 5.767480868902627
+      approach_last5_off_axis_mm: 1.255265774886445
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1761,6 +1886,8 @@ runs:
       far_angle_deg: 1.5914073245490246
       standoff_off_axis_mm: 0.35977123380095255
       standoff_height_mm: 99.79137117944617
+      approach_off_axis_mm: 3.3251282519789713
+      approach_last5_off_axis_mm: 0.48563396862368385
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1799,6 +1926,8 @@ runs:
       far_angle_deg: 1.067194072449563
       standoff_off_axis_mm: 0.03714759597991859
       standoff_height_mm: 100.29796043375933
+      approach_off_axis_mm: 1.4331470013835084
+      approach_last5_off_axis_mm: 0.1821776290279769
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1822,6 +1951,8 @@ runs:
       far_angle_deg: 0.5540947392079084
       standoff_off_axis_mm: 0.4437899812236174
       standoff_height_mm: 99.77377544467375
+      approach_off_axis_mm: 5.789780282701398
+      approach_last5_off_axis_mm: 1.2626160773529913
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1845,6 +1976,8 @@ runs:
       far_angle_deg: 1.4688809800006595
       standoff_off_axis_mm: 0.41443740259562234
       standoff_height_mm: 99.7997675786915
+      approach_off_axis_mm: 3.3391408249807086
+      approach_last5_off_axis_mm: 0.48785458530975045
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1883,6 +2016,8 @@ runs:
       far_angle_deg: 1.9430332629307878
       standoff_off_axis_mm: 0.346828463507743
       standoff_height_mm: 99.88262090339381
+      approach_off_axis_mm: 2.489636784334881
+      approach_last5_off_axis_mm: 0.3433415273126342
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1906,6 +2041,8 @@ runs:
       far_angle_deg: 0.48114240929265545
       standoff_off_axis_mm: 0.407405847516034
       standoff_height_mm: 99.7627384443813
+      approach_off_axis_mm: 5.764926890301292
+      approach_last5_off_axis_mm: 1.253101033441452
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1929,6 +2066,8 @@ runs:
       far_angle_deg: 1.590949956120818
       standoff_off_axis_mm: 0.34704263172380745
       standoff_height_mm: 99.79642281046841
+      approach_off_axis_mm: 3.324375963191949
+      approach_last5_off_axis_mm: 0.48597622014414865
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1967,6 +2106,8 @@ runs:
       far_angle_deg: 2.1767825529047613
       standoff_off_axis_mm: 0.4239107936381171
       standoff_height_mm: 99.8826630787949
+      approach_off_axis_mm: 2.4752586718043648
+      approach_last5_off_axis_mm: 0.3432978648657496
       driven: true
       depth_mm: 4.5
       ticks:
@@ -1990,6 +2131,8 @@ runs:
       far_angle_deg: 0.5139648575158751
       standoff_off_axis_mm: 0.48458893305747586
       standoff_height_mm: 99.75970374183004
+      approach_off_axis_mm: 5.787619460013484
+      approach_last5_off_axis_mm: 1.2611365781791901
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2013,6 +2156,8 @@ runs:
       far_angle_deg: 1.4274047821794291
       standoff_off_axis_mm: 0.4054002678466453
       standoff_height_mm: 99.80329874721421
+      approach_off_axis_mm: 3.338407063225727
+      approach_last5_off_axis_mm: 0.4880862633679925
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2051,6 +2196,8 @@ runs:
       far_angle_deg: 0.9133324023294652
       standoff_off_axis_mm: 0.04693406159624685
       standoff_height_mm: 100.20117994612431
+      approach_off_axis_mm: 6.815018508296743
+      approach_last5_off_axis_mm: 0.7769258024514546
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2072,8 +2219,10 @@ runs:
       - 0.06399910505342632
       - 0.05384061649426286
       far_angle_deg: 1.8864381610657444
-      standoff_off_axis_mm: 1.185886977333017
+      standoff_off_axis_mm: 1.1858869773330167
       standoff_height_mm: 99.5869747247809
+      approach_off_axis_mm: 4.846610460375353
+      approach_last5_off_axis_mm: 1.1961710646469141
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2097,6 +2246,8 @@ runs:
       far_angle_deg: 1.8505366804041719
       standoff_off_axis_mm: 1.4248247626670958
       standoff_height_mm: 99.69275393220929
+      approach_off_axis_mm: 12.597010710314873
+      approach_last5_off_axis_mm: 2.2091817947794006
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2135,6 +2286,8 @@ runs:
       far_angle_deg: 1.5722551441245727
       standoff_off_axis_mm: 0.27602442551293827
       standoff_height_mm: 100.20097364171852
+      approach_off_axis_mm: 6.87691468225408
+      approach_last5_off_axis_mm: 0.7770117195311661
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2158,6 +2311,8 @@ runs:
       far_angle_deg: 1.8375672233429
       standoff_off_axis_mm: 0.8584316437797828
       standoff_height_mm: 99.63609291762155
+      approach_off_axis_mm: 4.897643503483974
+      approach_last5_off_axis_mm: 1.2001600201466678
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2179,8 +2334,10 @@ runs:
       - -0.07524534558653784
       - 0.04507317929200383
       far_angle_deg: 2.5489559789404694
-      standoff_off_axis_mm: 1.7488412484793356
+      standoff_off_axis_mm: 1.7488412484793359
       standoff_height_mm: 99.66505728523292
+      approach_off_axis_mm: 12.53112347977148
+      approach_last5_off_axis_mm: 2.2223432597847417
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2219,6 +2376,8 @@ runs:
       far_angle_deg: 0.575679797291713
       standoff_off_axis_mm: 0.022805212225506907
       standoff_height_mm: 100.15194187328325
+      approach_off_axis_mm: 3.990925904342397
+      approach_last5_off_axis_mm: 0.4253531949039847
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2242,6 +2401,8 @@ runs:
       far_angle_deg: 1.885016921130254
       standoff_off_axis_mm: 1.2404406390210503
       standoff_height_mm: 99.57245941077912
+      approach_off_axis_mm: 4.841334833033435
+      approach_last5_off_axis_mm: 1.1959277437082447
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2265,6 +2426,8 @@ runs:
       far_angle_deg: 1.8511847567685347
       standoff_off_axis_mm: 1.4068029473176331
       standoff_height_mm: 99.69679193843027
+      approach_off_axis_mm: 12.597360199735578
+      approach_last5_off_axis_mm: 2.208575973885449
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2303,6 +2466,8 @@ runs:
       far_angle_deg: 0.5784890966585308
       standoff_off_axis_mm: 0.05737494673303543
       standoff_height_mm: 100.15190521368072
+      approach_off_axis_mm: 3.987479696975027
+      approach_last5_off_axis_mm: 0.4253369512643011
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2326,6 +2491,8 @@ runs:
       far_angle_deg: 1.8363327892418486
       standoff_off_axis_mm: 0.98278162199465
       standoff_height_mm: 99.58525095709733
+      approach_off_axis_mm: 4.872573750715426
+      approach_last5_off_axis_mm: 1.1888492932952883
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2349,6 +2516,8 @@ runs:
       far_angle_deg: 2.5727083167042064
       standoff_off_axis_mm: 1.7265629897956072
       standoff_height_mm: 99.67384134551847
+      approach_off_axis_mm: 12.52647385243186
+      approach_last5_off_axis_mm: 2.2220201046559973
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2387,6 +2556,8 @@ runs:
       far_angle_deg: 1.01500811109332
       standoff_off_axis_mm: 0.497479040738789
       standoff_height_mm: 100.06527642204804
+      approach_off_axis_mm: 7.371050013265076
+      approach_last5_off_axis_mm: 1.1504903760486147
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2410,6 +2581,8 @@ runs:
       far_angle_deg: 1.892452462305757
       standoff_off_axis_mm: 1.2239161265683551
       standoff_height_mm: 99.57797734333296
+      approach_off_axis_mm: 4.839195096887273
+      approach_last5_off_axis_mm: 1.1906668865443901
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2433,6 +2606,8 @@ runs:
       far_angle_deg: 1.8506447724133663
       standoff_off_axis_mm: 1.4134532758737184
       standoff_height_mm: 99.69526202106
+      approach_off_axis_mm: 12.597287418298809
+      approach_last5_off_axis_mm: 2.2087977196757844
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2469,8 +2644,10 @@ runs:
       - -0.028232057926715015
       - 0.05024554258881153
       far_angle_deg: 1.1836349319386092
-      standoff_off_axis_mm: 0.30197282327766606
+      standoff_off_axis_mm: 0.301972823277666
       standoff_height_mm: 100.06502011454725
+      approach_off_axis_mm: 7.427279283901946
+      approach_last5_off_axis_mm: 1.1509669042100996
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2494,6 +2671,8 @@ runs:
       far_angle_deg: 1.843958258959302
       standoff_off_axis_mm: 0.9142024870131823
       standoff_height_mm: 99.63863626205546
+      approach_off_axis_mm: 4.850195320630797
+      approach_last5_off_axis_mm: 1.1872081288590084
       driven: true
       depth_mm: 4.5
       ticks:
@@ -2517,6 +2696,8 @@ runs:
       far_angle_deg: 2.520638660144591
       standoff_off_axis_mm: 1.7393147759297067
       standoff_height_mm: 99.66658608431243
+      approach_off_axis_mm: 12.52728453113195
+      approach_last5_off_axis_mm: 2.221924977438086
       driven: true
       depth_mm: 4.5
       ticks:
