@@ -11,20 +11,18 @@ layouts need no code. Ground-truth pixels come from the same `PinholeCamera` the
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 from typing import Literal
 
 import numpy as np
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field
 
 from .camera import PinholeCamera, rotation_about_axis
 from .render import (Light, Mesh, RenderCamera, RenderScene, box_corners, forceps_mesh, rounded_cone_mesh,
                      time_renders, tray_mesh)
+from .scene_file import SCENES_DIR, load_scene_file
 from .stage import CartesianStage
 from .world import StageWorld, _shadow, _tray_z_counts
 
-SCENES_DIR = Path(__file__).resolve().parent / "scenes"
 DEFAULT_SCENE = SCENES_DIR / "dissector.yaml"
 _VISIBILITY_MARGIN = 0.05      # of the image's short side
 _DECAL_GAP_MM = 0.004          # planar shadows float this far above the tray's top (against z-fighting)
@@ -162,30 +160,9 @@ class DissectorScene(_Spec):
 
 
 def load_scene(scene=None) -> tuple[DissectorScene, str]:
-    """Scene spec from a path (absolute, relative to the working directory, or a name in
-    `uibvs_sim/scenes/`), a mapping, or None (the default file). Returns (spec, source)."""
-    if isinstance(scene, DissectorScene):
-        return scene, "<spec>"
-    if isinstance(scene, dict):
-        data, source = scene, "<dict>"
-    else:
-        path = DEFAULT_SCENE if scene is None else Path(scene)
-        if not path.is_file():
-            for cand in (SCENES_DIR / path, SCENES_DIR / f"{path}.yaml"):
-                if cand.is_file():
-                    path = cand
-                    break
-            else:
-                known = ", ".join(sorted(p.stem for p in SCENES_DIR.glob("*.yaml")))
-                raise ValueError(f"scene: no file {str(scene)!r} (shipped scenes: {known})")
-        with open(path) as fh:
-            data = yaml.safe_load(fh)
-        source = str(path)
-    try:
-        return DissectorScene.model_validate(data), source
-    except ValidationError as exc:
-        lines = [f"{source}: {'.'.join(str(x) for x in e['loc'])}: {e['msg']}" for e in exc.errors()]
-        raise ValueError("invalid dissector scene:\n" + "\n".join(lines)) from None
+    """Scene spec from a path, a scene name in `uibvs_sim/scenes/`, a mapping or None (the
+    default file); see `load_scene_file`. Returns (spec, source)."""
+    return load_scene_file(DissectorScene, scene, DEFAULT_SCENE, "dissector")
 
 
 def _rot_xyz(deg) -> np.ndarray:

@@ -27,23 +27,21 @@ from __future__ import annotations
 
 import argparse
 from dataclasses import asdict, dataclass
-from pathlib import Path
 from typing import Literal
 
 import numpy as np
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, PositiveInt, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, PositiveInt, model_validator
 
 from uibvs_bt.interfaces import RigContext
 
 from .camera import PinholeCamera, rotation_about_axis
 from .plugins import _params, _seed, _WorldRobot
+from .scene_file import SCENES_DIR, load_scene_file
 from .setups import UR10_HOME_Q, UR10_WORK_CENTER_W
 from .ur10 import UR10Arm, angles_from_axis
 from .ur10_urdf import BIT_JOINT, UR10_JOINT_NAMES, ArmAppearance, ScrewdriverGeometry, write_ur10_urdf
 from .world import SHAFT_POINT_MM, UR10World, _reachable, ur10_world
 
-SCENES_DIR = Path(__file__).resolve().parent / "scenes"
 DEFAULT_SCENE = SCENES_DIR / "screwcell.yaml"
 _VISIBILITY_MARGIN = 0.05      # of the image's short side
 _UP = np.array([0.0, 0.0, 1.0])
@@ -230,33 +228,9 @@ class ScrewcellScene(_Spec):
 
 
 def load_scene(scene=None) -> tuple[ScrewcellScene, str]:
-    """Scene spec from a path (absolute, relative to the working directory, or a name in
-    `uibvs_sim/scenes/`), a mapping, or None (the default file). Returns (spec, source)."""
-    if isinstance(scene, ScrewcellScene):
-        return scene, "<spec>"
-    if isinstance(scene, dict):
-        data, source = scene, "<dict>"
-    else:
-        path = DEFAULT_SCENE if scene is None else Path(scene)
-        if not path.is_file():
-            for cand in (SCENES_DIR / path, SCENES_DIR / f"{path}.yaml"):
-                if cand.is_file():
-                    path = cand
-                    break
-            else:
-                known = ", ".join(sorted(p.stem for p in SCENES_DIR.glob("*.yaml")))
-                raise ValueError(f"scene: no file {str(scene)!r} (shipped scenes: {known})")
-        with open(path) as fh:
-            data = yaml.safe_load(fh)
-        source = str(path)
-    try:
-        return ScrewcellScene.model_validate(data), source
-    except ValidationError as exc:
-        lines = []
-        for e in exc.errors():
-            loc = ".".join(str(x) for x in e["loc"])
-            lines.append(f"{source}: {loc + ': ' if loc else ''}{e['msg']}")
-        raise ValueError("invalid screwcell scene:\n" + "\n".join(lines)) from None
+    """Scene spec from a path, a scene name in `uibvs_sim/scenes/`, a mapping or None (the
+    default file); see `load_scene_file`. Returns (spec, source)."""
+    return load_scene_file(ScrewcellScene, scene, DEFAULT_SCENE, "screwcell")
 
 
 # -- the screw model ---------------------------------------------------------------------------------
