@@ -15,6 +15,15 @@ look at the images, so `--set rig.cameras.overhead.plugin=projective --set
 rig.cameras.side.plugin=projective` runs the same rendered cell without rendering: the same
 numbers, about 8× less CPU time.
 
+The task's defaults suit the truth rig. On the image rig the two views' detections of the same
+point disagree by up to ~1.5 px at 640×480 (the band's end, the tip over a brass head), the screw
+axis is only good to ~1° at 320×240, and `shaft_axis` reports the band's ends (70 and 120 mm up
+the shaft, where the truth rig's `tool_axis` reports tip and shaft point), so it needs
+`--image-size 640 480 --set locate_tolerance_px=0.5 --set tolerance_px=0.3 --set tolerance_deg=0.1
+--set far_tolerance_deg=0.3 --set standoff_point=[0] --set standoff_tolerance_px=2
+--set retract_tolerance_px=2` (its `near` screw positions hold at 90° only): one run at 90° then
+drives 3/3 screws (results/exp2_image_detectors_smoke/).
+
 Errors, per screw, at the aligned pose stored before driving (`store_joints` label screwN):
 position = |tool tip − screw head| (mm), angle = ∠(tool axis, screw axis) (deg); a screw counts as
 driven when the world says it went home. Also per screw: the axis error after the first (far)

@@ -10,12 +10,16 @@ description: >
   along the axis; store the aligned tool coordinates; turn the screw home (refused unless the
   bit is seated: tip within 0.5 mm of the head, axis within 1 degree); store the pose after
   driving; retract along the axis to the stand-off.
-rig: ../rigs/screwcell_rendered_truth.yaml   # TODO: ../rigs/screwcell_rendered.yaml (image detectors) once it lands
+# Default rig: the rendered cell with ground-truth detectors. rigs/screwcell_rendered.yaml (image
+# detectors) runs this task too, but at 640x480 and with looser tolerances and the band's near end
+# as the stand-off (its tool_axis points are the band's ends, not tip and shaft): see sim/exp2.py.
+rig: ../rigs/screwcell_rendered_truth.yaml
 params:
   form: signed                # orientation feature: signed (wrapped angle error) or energy (the paper's)
   far_tolerance_deg: 0.2      # first alignment, far from the screw (the second one removes its error)
   tolerance_deg: 0.05         # second alignment, tip on the head; per camera
-  locate_tolerance_px: 0.2    # tip onto the head the first time, and back off to the stand-off
+  locate_tolerance_px: 0.2    # tip onto the head the first time
+  standoff_tolerance_px: 0.2  # back off to the stand-off (the two views' stand-off points may disagree by ~1 px)
   tolerance_px: 0.05          # final approach onto the head, per camera (≈ 0.15 mm at 160×120, 1100 mm)
   standoff_point: [-1]        # which tool_axis point is the stand-off ([-1]: the last, furthest up the shaft)
   retract_tolerance_px: 1.0   # back to the stand-off after driving (no precision needed)
@@ -23,6 +27,7 @@ params:
   turn_rate_deg_s: 360
   move_gain: 1.0              # servo gain of the moves along the axis (back off, retract)
   max_ticks: 1500             # budget per servo leaf
+  lost_ticks: 30              # frames a servo may coast on its last step while a detector misses
 subtrees:
   drive_screw:
     params: {screw: null}
@@ -39,6 +44,7 @@ subtrees:
               form: "${form}"
               tolerance_deg: "${far_tolerance_deg}"
               max_ticks: "${max_ticks}"
+              lost_ticks: "${lost_ticks}"
           - detect: {name: "detect ${screw} head", detector: "${screw}_head", output: "{${screw}_head}", frames: 3}
           - point_servo:
               name: locate ${screw} head
@@ -48,6 +54,7 @@ subtrees:
               axes: [x, y, z]
               tolerance_px: "${locate_tolerance_px}"
               max_ticks: "${max_ticks}"
+              lost_ticks: "${lost_ticks}"
           # Tip on the head: the tool axis now passes through the screw axis, so equal image
           # angles in both views make the two lines coincide (alpha and beta turn the tool about
           # its tip, which stays on the head). Far away this is off by the perspective error.
@@ -59,6 +66,7 @@ subtrees:
               form: "${form}"
               tolerance_deg: "${tolerance_deg}"
               max_ticks: "${max_ticks}"
+              lost_ticks: "${lost_ticks}"
           # Every point the tool_axis detector reports lies on the shaft, which is now the screw
           # axis: the last one is a stand-off on that axis, found in the images (no camera model).
           - detect: {name: "detect ${screw} stand-off", detector: tool_axis, output: "{${screw}_standoff}", frames: 1}
@@ -70,8 +78,9 @@ subtrees:
               goal_points: "${standoff_point}"
               jacobian: "{${screw}_Jp}"
               axes: [x, y, z]
-              tolerance_px: "${locate_tolerance_px}"
+              tolerance_px: "${standoff_tolerance_px}"
               max_ticks: "${max_ticks}"
+              lost_ticks: "${lost_ticks}"
           - point_servo:
               name: approach ${screw}
               tool: tool_tip
@@ -80,6 +89,7 @@ subtrees:
               axes: [x, y, z]
               tolerance_px: "${tolerance_px}"
               max_ticks: "${max_ticks}"
+              lost_ticks: "${lost_ticks}"
           - store_joints: {name: "store ${screw}", label: "${screw}"}
           - turn_screw: {name: "turn ${screw}", angle_deg: "${turn_deg}", rate_deg_s: "${turn_rate_deg_s}"}
           - store_joints: {name: "store ${screw} driven", label: "${screw}_driven"}
@@ -93,6 +103,7 @@ subtrees:
               axes: [x, y, z]
               tolerance_px: "${retract_tolerance_px}"
               max_ticks: "${max_ticks}"
+              lost_ticks: "${lost_ticks}"
 tree:
   sequence:
     name: screwdriving
