@@ -1,7 +1,8 @@
 rig: projective_ur10
 description: >
   Projective (numpy, no images) simulation of the UR10 screwdriving cell: 5-DoF tool coordinates
-  [x, y, z (mm), alpha, beta (deg)], three screws, two uncalibrated cameras 90 degrees apart.
+  [x, y, z (mm), alpha, beta (deg)], three screws, two uncalibrated cameras 90 degrees apart. tool_axis reports the marker band's
+  ends, as the rendered cell's detectors do.
 frame_rate_hz: 30
 robot:
   plugin: projective_ur10
@@ -11,7 +12,7 @@ cameras:
   side: {plugin: projective}
 detectors:
   tool_tip: {plugin: projected_point, params: {points: [tool_tip]}}
-  tool_axis: {plugin: projected_axis, params: {from_point: tool_tip, to_point: tool_shaft}}
+  tool_axis: {plugin: projected_axis, params: {from_point: tool_band_lower, to_point: tool_band_upper}}
   screw1_head: {plugin: projected_point, params: {points: [screw1_head]}}
   screw1_axis: {plugin: projected_axis, params: {from_point: screw1_shank, to_point: screw1_head}}
   screw2_head: {plugin: projected_point, params: {points: [screw2_head]}}

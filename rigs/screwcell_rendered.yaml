@@ -3,16 +3,17 @@ description: >
   Rendered (pybullet TinyRenderer, shadows) UR10 screwdriving cell (EXP-2) with image-processing
   detectors: the same robot, cameras and detector names as rigs/screwcell_rendered_truth.yaml, but
   every feature is measured on the rendered images (plugins/vision_screw.py) — the screwdriver's tip
-  (taper on the shaft axis), its shaft direction (marker band and shaft, angle from the tip side up
+  (taper on the shaft axis), its shaft direction (the marker band's ends, angle from the tip side up
   the tool) and each screw's head point and axis (head-and-shank silhouette model, angle from the
   shank to the head). Which screw is which is given per camera as its head's approximate image
-  position (fractions of the image width and height, any resolution) for the scene's cameras at
-  90 degrees; at another camera_angle_deg update the `near` positions. Screw axes are limited by
-  the pixel grid (a 4 px wide shank at 320x240): use image_size [640, 480] for the best screw angles.
+  position (fractions of the image width and height, any resolution), here for the scene's cameras
+  at 90 degrees: at another camera_angle_deg give new `near` positions (python -m uibvs_sim.exp2
+  computes them for each angle). 640x480: the screw axes are limited by the pixel grid (a 4 px wide
+  shank at 320x240, about 1 degree).
 frame_rate_hz: 30
 robot:
   plugin: rendered_ur10
-  params: {image_size: [320, 240], camera_angle_deg: 90, noise_std: 0.0, blur_sigma: 0.0}
+  params: {image_size: [640, 480], camera_angle_deg: 90, noise_std: 0.0, blur_sigma: 0.0}
 cameras:
   overhead: {plugin: rendered}
   side: {plugin: rendered}

@@ -4,19 +4,20 @@ description: >
   DH table) holding a screwdriver with a blue marker band, 5-DoF tool coordinates [x, y, z (mm),
   alpha, beta (deg)] and screwdriver spin; three screws on a platform (one tilted 20 degrees); two
   uncalibrated cameras 90 degrees apart. Detectors here are the simulation's ground-truth
-  projections (no image processing), to run tasks on rendered frames before the image detectors
-  exist; the names are those of rigs/projective_ur10.yaml. Scene geometry and the screw model:
-  sim/scenes/screwcell.yaml.
+  projections of the points rigs/screwcell_rendered.yaml measures in the images (tool_axis: the
+  marker band's ends), so the two rigs differ only in the detectors. They never look at the images:
+  `--set rig.cameras.overhead.plugin=projective` (and side) skips rendering. Scene geometry and the
+  screw model: sim/scenes/screwcell.yaml.
 frame_rate_hz: 30
 robot:
   plugin: rendered_ur10
-  params: {image_size: [320, 240], camera_angle_deg: 90, noise_std: 0.0, blur_sigma: 0.0}
+  params: {image_size: [640, 480], camera_angle_deg: 90, noise_std: 0.0, blur_sigma: 0.0}
 cameras:
   overhead: {plugin: rendered}
   side: {plugin: rendered}
 detectors:
   tool_tip: {plugin: projected_point, params: {points: [tool_tip]}}
-  tool_axis: {plugin: projected_axis, params: {from_point: tool_tip, to_point: tool_shaft}}
+  tool_axis: {plugin: projected_axis, params: {from_point: tool_band_lower, to_point: tool_band_upper}}
   screw1_head: {plugin: projected_point, params: {points: [screw1_head]}}
   screw1_axis: {plugin: projected_axis, params: {from_point: screw1_shank, to_point: screw1_head}}
   screw2_head: {plugin: projected_point, params: {points: [screw2_head]}}

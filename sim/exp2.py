@@ -3,26 +3,21 @@ angles and compare the aligned screwdriver poses with the simulation's ground tr
 Table II), for the signed orientation feature, the paper's energy, or both.
 
     python -m uibvs_sim.exp2 [--runs 10] [--angles 30 60 90 120 150] [--rig RIG]
-                             [--form signed|energy|both] [--image-size 320 240] [--out DIR] [--quick]
+                             [--form signed|energy|both] [--image-size W H] [--out DIR] [--quick]
+                             [--set KEY=VALUE ...] [--replot]
 
-Rig: `--rig`, by default `rigs/screwcell_rendered.yaml` (rendered cell, image-processing
-detectors) when that file exists and loads with the task, otherwise
-`rigs/screwcell_rendered_truth.yaml` (same rendered cell, detectors that report the ground-truth
-projections); the choice and why are printed and kept in results.yaml. Any rig with the roles of
-`tasks/screwdriving.yaml` and a `camera_angle_deg`/`image_size` robot parameter works, e.g.
-`rigs/projective_ur10.yaml` (no images, ~10 s a run). Detectors that report ground truth never
-look at the images, so `--set rig.cameras.overhead.plugin=projective --set
-rig.cameras.side.plugin=projective` runs the same rendered cell without rendering: the same
-numbers, about 8× less CPU time.
+Rig: `--rig`, by default the task's own (`rigs/screwcell_rendered.yaml`: rendered cell,
+image-processing detectors, 640×480, about 7 minutes a run on one core, nearly all of it
+rendering). `rigs/screwcell_rendered_truth.yaml` is the same cell with detectors that report the
+ground-truth projections of the same points. Any rig with the roles of `tasks/screwdriving.yaml`
+and a `camera_angle_deg`/`image_size` robot parameter works, e.g. `rigs/projective_ur10.yaml` (no
+images, ~10 s a run). Detectors that report ground truth never look at the images, so `--set
+rig.cameras.overhead.plugin=projective --set rig.cameras.side.plugin=projective` runs the
+rendered cell without rendering: the same numbers, about 8× less CPU time.
 
-The task's defaults suit the truth rig. On the image rig the two views' detections of the same
-point disagree by up to ~1.5 px at 640×480 (the band's end, the tip over a brass head), the screw
-axis is only good to ~1° at 320×240, and `shaft_axis` reports the band's ends (70 and 120 mm up
-the shaft, where the truth rig's `tool_axis` reports tip and shaft point), so it needs
-`--image-size 640 480 --set locate_tolerance_px=0.5 --set tolerance_px=0.3 --set tolerance_deg=0.1
---set far_tolerance_deg=0.3 --set standoff_point=[0] --set standoff_tolerance_px=2
---set retract_tolerance_px=2` (its `near` screw positions hold at 90° only): one run at 90° then
-drives 3/3 screws (results/exp2_image_detectors_smoke/).
+The screw detectors of the image rig are told which screw is which by a rough image position per
+camera (`near`); at each camera angle the experiment gives them the scene's (the operator pointing
+at each screw once, `screw_image_positions`), so no rig edit is needed per angle.
 
 Errors, per screw, at the aligned pose stored before driving (`store_joints` label screwN):
 position = |tool tip − screw head| (mm), angle = ∠(tool axis, screw axis) (deg); a screw counts as
@@ -37,7 +32,8 @@ screw), `trajectory.png` (tip path projections of the first successful run, by p
 `approach.png` (the stand-off → head approach of each screw), `scatter.png` (final tip positions
 relative to each head, per angle) and one run folder per run under `runs/` (plus
 `final_state.yaml`: the world's ground truth after the run — screw depths, driven home or not).
-`--quick` is a smoke run: 1 run at 90° (at 160×120 unless `--image-size` says otherwise).
+Table and results are rewritten after every run, so an interrupted study keeps its finished runs.
+`--quick` is a smoke run: 1 run at 90°.
 """
 from __future__ import annotations
 
@@ -54,7 +50,7 @@ from uibvs_bt.record import load_run
 from uibvs_bt.registry import default_registry
 from uibvs_bt.rig import load_rig
 from uibvs_bt.runner import run_task
-from uibvs_bt.tree.spec import load_task
+from uibvs_bt.tree.spec import load_task, task_rig_file
 
 from .ur10 import axis_from_angles
 
@@ -69,18 +65,20 @@ FORMS = ("signed", "energy")
 PHASES = ("align", "locate", "back off", "approach", "turn", "retract")
 
 
-def default_rig(task_file: Path = DEFAULT_TASK) -> tuple[Path, str]:
-    """(rig, why): the image-processing rig if it exists and the task validates on it, else the truth rig."""
-    if not IMAGE_RIG.is_file():
-        return TRUTH_RIG, f"{IMAGE_RIG.name} does not exist yet"
-    reg = default_registry()
-    try:
-        spec = load_rig(IMAGE_RIG, reg)
-        load_task(task_file, reg, spec.roles())
-    except Exception as exc:  # any load/validation problem: say it and fall back
-        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-        return TRUTH_RIG, f"{IMAGE_RIG.name} does not load: {first}"
-    return IMAGE_RIG, "image-processing detectors"
+def screw_hints(rig_file: Path, angle_deg: float) -> dict[str, list]:
+    """Rig overrides giving every screw detector with a `near` parameter the scene's image
+    positions of its screw at this camera angle (detector names start with the screw's name)."""
+    from .screwcell import screw_image_positions
+    doc = yaml.safe_load(Path(rig_file).read_text()) or {}
+    detectors = doc.get("detectors") or {}
+    wanted = {name: b for name, b in detectors.items()
+              if isinstance(b, dict) and "near" in (b.get("params") or {})}
+    if not wanted:
+        return {}
+    scene = ((doc.get("robot") or {}).get("params") or {}).get("scene")
+    where = screw_image_positions(scene, angle_deg)
+    return {f"detectors.{name}.params.near": where[name.split("_")[0]] for name in wanted
+            if name.split("_")[0] in where}
 
 
 @dataclass
@@ -187,13 +185,17 @@ def evaluate_run(run_dir: Path, final_truth: dict | None) -> dict[str, ScrewResu
 
 
 def drive_once(task_file: Path, rig_file: Path, seed: int, angle_deg: float, form: str, out: Path,
-               image_size=(160, 120), task_params: dict | None = None, extra_rig: dict | None = None,
+               image_size=None, task_params: dict | None = None, extra_rig: dict | None = None,
                max_ticks: int | None = None) -> ScrewdrivingRun:
-    """One full screwdriving run through the runner; errors from its run folder."""
+    """One full screwdriving run through the runner (at the rig's image size unless `image_size`);
+    errors from its run folder."""
     reg = default_registry()
-    over = {"robot.params.camera_angle_deg": float(angle_deg),
-            "robot.params.image_size": [int(image_size[0]), int(image_size[1])], **(extra_rig or {})}
+    over = {"robot.params.camera_angle_deg": float(angle_deg), **screw_hints(rig_file, angle_deg)}
+    if image_size is not None:
+        over["robot.params.image_size"] = [int(image_size[0]), int(image_size[1])]
+    over.update(extra_rig or {})
     rig = load_rig(rig_file, reg, over)
+    size = getattr(rig.robot.params, "image_size", None)
     task = load_task(task_file, reg, rig.roles(), {"form": form, **(task_params or {})})
     seen = {}
 
@@ -210,7 +212,7 @@ def drive_once(task_file: Path, rig_file: Path, seed: int, angle_deg: float, for
     if world is not None and callable(getattr(world, "close", None)):
         world.close()                         # release the renderer now, not at garbage collection
     run = ScrewdrivingRun(seed, float(angle_deg), form, result.status, result.reason, str(result.run_dir), wall,
-                          cpu, result.ticks, result.sim_time_s, [int(image_size[0]), int(image_size[1])])
+                          cpu, result.ticks, result.sim_time_s, [int(v) for v in size] if size else None)
     run.screws = evaluate_run(result.run_dir, final)
     return run
 
@@ -320,8 +322,8 @@ def table_markdown(runs: list[ScrewdrivingRun], angles, forms) -> str:
                          f"{mean([s.approach_last5_off_axis_mm for s in ss], '{:.2f}')} "
                          f"| {mean([r.ticks for r in rs], '{:.0f}')} |")
     walls, cpus = [r.wall_s for r in runs], [r.cpu_s for r in runs]
-    sizes = sorted({tuple(r.image_size) for r in runs})
-    lines += ["", f"{len(runs)} runs at " + ", ".join(f"{w}×{h}" for w, h in sizes)
+    sizes = sorted({tuple(r.image_size) for r in runs if r.image_size})
+    lines += ["", f"{len(runs)} runs" + (" at " + ", ".join(f"{w}×{h}" for w, h in sizes) if sizes else "")
               + f"; per run: wall time {np.mean(walls):.1f} s mean ({np.min(walls):.1f}–{np.max(walls):.1f} s), "
               f"CPU time {np.mean(cpus):.1f} s mean ({np.min(cpus):.1f}–{np.max(cpus):.1f} s)."]
     return "\n".join(lines) + "\n"
@@ -431,7 +433,7 @@ def write_outputs(runs: list[ScrewdrivingRun], angles, forms, out: Path, rig: Pa
     header = (f"EXP-2 screwdriving, rig `{_rel(rig)}` ({rig_why}), task `{_rel(DEFAULT_TASK)}`{sets}.\n"
               "Error = stored aligned pose − ground truth (tip vs head in mm, tool axis vs screw axis in deg).\n\n")
     (out / "table.md").write_text(header + table)
-    doc = {"rig": str(rig), "rig_choice": rig_why, "settings": list(settings or []),
+    doc = {"rig": _rel(rig), "rig_choice": rig_why, "settings": list(settings or []),
            "angles_deg": [float(a) for a in angles], "forms": list(forms), "runs": [_plain(r) for r in runs]}
     (out / "results.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
     if runs:
@@ -472,13 +474,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--runs", type=int, default=10, help="runs per angle (and form)")
     ap.add_argument("--angles", type=float, nargs="+", default=list(ANGLES), help="camera angles (deg)")
     ap.add_argument("--rig", type=Path, default=None,
-                    help=f"rig file (default: {IMAGE_RIG.relative_to(ROOT)} if it exists and loads, else "
-                         f"{TRUTH_RIG.relative_to(ROOT)})")
+                    help="rig file (default: the task's `rig:`)")
     ap.add_argument("--task", type=Path, default=DEFAULT_TASK)
     ap.add_argument("--form", choices=("signed", "energy", "both"), default="both",
                     help="orientation feature form (both: every run with each)")
     ap.add_argument("--image-size", type=int, nargs=2, default=None, metavar=("W", "H"),
-                    help="camera image size (default 320 240; 160 120 with --quick)")
+                    help="camera image size (default: the rig's)")
     ap.add_argument("--seed", type=int, default=0, help="seed of the first run; run i uses seed + i")
     ap.add_argument("--out", type=Path, default=Path("results/exp2"))
     ap.add_argument("--quick", action="store_true", help="smoke run: 1 run at 90° (160×120 unless --image-size)")
@@ -490,8 +491,6 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     if args.quick:
         args.runs, args.angles = 1, [90.0]
-    if args.image_size is None:
-        args.image_size = [160, 120] if args.quick else [320, 240]
     if args.runs < 1:
         ap.error("--runs must be >= 1")
     task_params, extra = {}, {}
@@ -508,13 +507,12 @@ def main(argv: list[str] | None = None) -> int:
         print(write_outputs(runs, doc["angles_deg"], doc["forms"], args.out, Path(doc["rig"]), doc["rig_choice"],
                             doc.get("settings")))
         return 0
-    if args.rig is None:
-        rig, why = default_rig(args.task)
-    else:
-        rig, why = args.rig, "given with --rig"
+    rig, why = (args.rig, "given with --rig") if args.rig else (task_rig_file(args.task), "the task's rig")
+    if rig is None:
+        ap.error(f"{args.task} names no rig: pass --rig")
     forms = list(FORMS) if args.form == "both" else [args.form]
-    print(f"rig: {_rel(rig)} ({why}); {args.runs} run(s) x {len(args.angles)} angle(s) x {len(forms)} form(s) "
-          f"at {args.image_size[0]}x{args.image_size[1]}", file=sys.stderr)
+    print(f"rig: {_rel(rig)} ({why}); {args.runs} run(s) x {len(args.angles)} angle(s) x {len(forms)} form(s)"
+          + (f" at {args.image_size[0]}x{args.image_size[1]}" if args.image_size else ""), file=sys.stderr)
     args.out.mkdir(parents=True, exist_ok=True)
     runs: list[ScrewdrivingRun] = []
     for angle in args.angles:
@@ -528,7 +526,8 @@ def main(argv: list[str] | None = None) -> int:
                       f"{run.wall_s:.1f} s wall ({run.cpu_s:.1f} s CPU), {run.ticks} ticks, "
                       f"{run.driven}/3 driven; " + "; ".join(errs) + (f" — {run.reason}" if run.reason else ""),
                       file=sys.stderr)
-    table = write_outputs(runs, args.angles, forms, args.out, rig, why, args.set)
+                write_outputs(runs, args.angles, forms, args.out, rig, why, args.set)   # after every run: nothing lost
+    table = (args.out / "table.md").read_text()
     print(table)
     ok = sum(r.status == "succeeded" for r in runs)
     print(f"{ok}/{len(runs)} runs succeeded; {sum(r.driven for r in runs)}/{3 * len(runs)} screws driven; "

@@ -514,6 +514,23 @@ def camera_pair(spec: CamerasSpec, image_size, angle_deg: float | None = None, k
     return cams
 
 
+def screw_image_positions(scene=None, camera_angle_deg: float | None = None) -> dict[str, dict[str, list[float]]]:
+    """Where each screw's head is in each camera's image, as fractions of the image width and
+    height (the same at any resolution), rounded to 0.01: what an operator points at once to say
+    which screw is which — the `near` parameter of the screw detectors. Ground truth of the scene,
+    for setting up experiments at a camera angle; the detectors only use it to pick a head."""
+    spec, _ = load_scene(scene)
+    W, H = 640, 480
+    cams = camera_pair(spec.cameras, (W, H), camera_angle_deg)
+    out: dict[str, dict[str, list[float]]] = {}
+    for name, state in _screw_states(spec).items():
+        out[name] = {}
+        for cam_name, cam in cams.items():
+            (u, v), = cam.project_ideal(state.head_mm[None, :])[0]
+            out[name][cam_name] = [round(float(u) / (W - 1), 2), round(float(v) / (H - 1), 2)]
+    return out
+
+
 def _in_view(cams, pts: np.ndarray, margin_frac: float = _VISIBILITY_MARGIN) -> list[tuple[str, int]]:
     """(camera, point index) of every point not inside every image (with a margin)."""
     out = []

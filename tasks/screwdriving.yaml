@@ -6,23 +6,24 @@ description: >
   put the tip on the screw head (x, y, z); align again with the tip there (the tool axis passes
   through the screw axis, so equal image angles in two views mean the 3-D lines coincide); note
   where the tool's own axis is in the images and back off along it to a stand-off on the screw
-  axis (where the tool_axis detection's last point was, ~100 mm up the shaft); approach the head
-  along the axis; store the aligned tool coordinates; turn the screw home (refused unless the
-  bit is seated: tip within 0.5 mm of the head, axis within 1 degree); store the pose after
-  driving; retract along the axis to the stand-off.
-# Default rig: the rendered cell with ground-truth detectors. rigs/screwcell_rendered.yaml (image
-# detectors) runs this task too, but at 640x480 and with looser tolerances and the band's near end
-# as the stand-off (its tool_axis points are the band's ends, not tip and shaft): see sim/exp2.py.
-rig: ../rigs/screwcell_rendered_truth.yaml
+  axis (where the tool_axis detection's first point was: the marker band's lower end, 70 mm up
+  the shaft); approach the head along the axis; store the aligned tool coordinates; turn the
+  screw home (refused unless the bit is seated: tip within 0.5 mm of the head, axis within 1
+  degree); store the pose after driving; retract along the axis to the stand-off.
+# Default rig: the rendered cell with image-processing detectors at 640x480 (about 7 minutes a run
+# on one core, mostly rendering). rigs/screwcell_rendered_truth.yaml has the same robot, cameras
+# and detector names with ground-truth detectors. Tolerances are in pixels of the rig's images:
+# at 640x480 and 1100 mm, 1 px is about 0.75 mm on the tool.
+rig: ../rigs/screwcell_rendered.yaml
 params:
   form: signed                # orientation feature: signed (wrapped angle error) or energy (the paper's)
-  far_tolerance_deg: 0.2      # first alignment, far from the screw (the second one removes its error)
-  tolerance_deg: 0.05         # second alignment, tip on the head; per camera
-  locate_tolerance_px: 0.2    # tip onto the head the first time
-  standoff_tolerance_px: 0.2  # back off to the stand-off (the two views' stand-off points may disagree by ~1 px)
-  tolerance_px: 0.05          # final approach onto the head, per camera (≈ 0.15 mm at 160×120, 1100 mm)
-  standoff_point: [-1]        # which tool_axis point is the stand-off ([-1]: the last, furthest up the shaft)
-  retract_tolerance_px: 1.0   # back to the stand-off after driving (no precision needed)
+  far_tolerance_deg: 0.3      # first alignment, far from the screw (the second one removes its error)
+  tolerance_deg: 0.1          # second alignment, tip on the head; per camera
+  locate_tolerance_px: 0.5    # tip onto the head the first time
+  standoff_tolerance_px: 2.0  # back off to the stand-off (the two views' detections of it may disagree by ~1.5 px)
+  tolerance_px: 0.3           # final approach onto the head, per camera (about 0.2 mm)
+  standoff_point: [0]         # which tool_axis point is the stand-off ([0]: the band's lower end)
+  retract_tolerance_px: 2.0   # back to the stand-off after driving (no precision needed)
   turn_deg: 1100              # > 3 turns: pitch 1.5 mm, driven home after 4.5 mm
   turn_rate_deg_s: 360
   move_gain: 1.0              # servo gain of the moves along the axis (back off, retract)
@@ -68,7 +69,7 @@ subtrees:
               max_ticks: "${max_ticks}"
               lost_ticks: "${lost_ticks}"
           # Every point the tool_axis detector reports lies on the shaft, which is now the screw
-          # axis: the last one is a stand-off on that axis, found in the images (no camera model).
+          # axis: the band's lower end is a stand-off on that axis, found in the images (no camera model).
           - detect: {name: "detect ${screw} stand-off", detector: tool_axis, output: "{${screw}_standoff}", frames: 1}
           - point_servo:
               name: back off ${screw}

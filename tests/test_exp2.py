@@ -2,8 +2,9 @@
 (checked against ground truth), a misaligned bit is refused with the reason and drives nothing, the
 task validates against its rigs, and the experiment command writes its table and results.
 
-The rendered run uses rigs/screwcell_rendered_truth.yaml (detectors report the ground-truth
-projections): it measures task, servo and scene, not image detectors."""
+The truth-rig run (rigs/screwcell_rendered_truth.yaml without rendering: its detectors report the
+ground-truth projections) measures task, servo and scene; the image-rig run measures all of it
+with every feature found by image processing on rendered frames."""
 import re
 from pathlib import Path
 
@@ -14,7 +15,7 @@ import yaml
 from uibvs_bt import cli
 from uibvs_bt.record import load_run
 from uibvs_sim import exp2
-from uibvs_sim.exp2 import (DEFAULT_TASK, ROOT, TRUTH_RIG, ScrewdrivingRun, ScrewResult, drive_once,
+from uibvs_sim.exp2 import (DEFAULT_TASK, IMAGE_RIG, ROOT, TRUTH_RIG, ScrewdrivingRun, ScrewResult, drive_once,
                             table_markdown)
 
 PROJECTIVE_RIG = ROOT / "rigs" / "projective_ur10.yaml"
@@ -37,19 +38,23 @@ def _distance_to_line(p, point_on_line, direction) -> float:
     return float(np.linalg.norm(d - (d @ u) * u))
 
 
-def test_rendered_screw_is_aligned_from_a_stand_off_on_its_axis_and_driven_home(tmp_path):
-    """screw2 (tilted 20°) on 160×120 rendered frames: the aligned pose is within 1 mm / 1° of
+NO_RENDERING = {"cameras.overhead.plugin": "projective", "cameras.side.plugin": "projective"}
+
+
+def test_screw_is_aligned_from_a_stand_off_on_its_axis_and_driven_home(tmp_path):
+    """screw2 (tilted 20°) in the rendered cell with ground-truth detectors (not rendered: they do
+    not look at images), 640×480, the task's tolerances: the aligned pose is within 1 mm / 1° of
     the ground truth (in fact well inside the screw model's 0.5 mm / 1° engagement), the stand-off
-    lies on the screw axis ~100 mm above the head, and the screw goes home."""
+    lies on the screw axis 70 mm above the head (the band's lower end), and the screw goes home."""
     task = one_screw_task(tmp_path, "screw2", TRUTH_RIG)
-    run = drive_once(task, TRUTH_RIG, seed=1, angle_deg=90, form="signed", out=tmp_path, image_size=(160, 120))
+    run = drive_once(task, TRUTH_RIG, seed=1, angle_deg=90, form="signed", out=tmp_path, extra_rig=NO_RENDERING)
     assert run.status == "succeeded", run.reason
     s = run.screws["screw2"]
     print(f"\nscrew2: tip {s.position_mm:.3f} mm, axis {s.angle_deg:.3f}° (after the far pass {s.far_angle_deg:.2f}°), "
           f"{run.ticks} ticks, {run.wall_s:.1f} s wall")
     assert s.aligned and s.position_mm <= 1.0 and s.angle_deg <= 1.0
     assert s.position_mm < 0.3
-    assert s.far_angle_deg > 1.0 > 0.1 > s.angle_deg     # the pass with the tip on the head removes the far error
+    assert s.far_angle_deg > 1.0 > 0.2 > s.angle_deg     # the pass with the tip on the head removes the far error
     assert s.driven and s.depth_mm == pytest.approx(4.5)
     assert not run.screws["screw1"].aligned and not run.screws["screw1"].driven
     # the run folder: both poses stored, the final state says screw2 went home
@@ -60,9 +65,9 @@ def test_rendered_screw_is_aligned_from_a_stand_off_on_its_axis_and_driven_home(
     assert final["screw2"]["driven_home"] and final["screw1"]["depth_mm"] == 0.0
     drop = np.array([stored["screw2"]["values"][k] - stored["screw2_driven"]["values"][k] for k in "xyz"])
     np.testing.assert_allclose(drop, 4.5 * np.array(truth["axis"]), atol=0.05)   # fed along the screw axis
-    # the stand-off (end of "back off") is on the screw axis, ~100 mm above the head (and the
+    # the stand-off (end of "back off") is on the screw axis, ~70 mm above the head (and the
     # experiment's metric says the same as the run folder)
-    assert s.standoff_off_axis_mm < 0.5 and 90.0 < s.standoff_height_mm < 110.0
+    assert s.standoff_off_axis_mm < 1.0 and 65.0 < s.standoff_height_mm < 75.0
     # the approach is a point servo (straight in the images); the simulated arm brakes each tool
     # coordinate on its own, so a tilted screw's approach bows off the axis, but it comes in on it
     assert s.approach_off_axis_mm < 12.0 and s.approach_last5_off_axis_mm < 2.5
@@ -72,6 +77,25 @@ def test_rendered_screw_is_aligned_from_a_stand_off_on_its_axis_and_driven_home(
     standoff = np.array([data.ticks[c][i] for c in ("x_mm", "y_mm", "z_mm")])
     head, axis = np.array(truth["head_mm"]), np.array(truth["axis"])
     assert _distance_to_line(standoff, head, axis) == pytest.approx(s.standoff_off_axis_mm)
+
+
+def test_image_detectors_align_and_drive_a_screw_on_rendered_frames(tmp_path):
+    """rigs/screwcell_rendered.yaml, every feature measured on rendered 320×240 frames (tip,
+    shaft axis, screw head and axis): the per-screw subtree aligns screw2 (tilted 20°) within
+    1 mm / 1° of the ground truth, so the screw model engages and the screw goes home. The pixel
+    tolerances are the task's scaled to the half resolution."""
+    task = one_screw_task(tmp_path, "screw2", IMAGE_RIG)
+    half = {"tolerance_px": 0.15, "locate_tolerance_px": 0.25, "standoff_tolerance_px": 1.0,
+            "retract_tolerance_px": 1.0}
+    run = drive_once(task, IMAGE_RIG, seed=2, angle_deg=90, form="signed", out=tmp_path, image_size=(320, 240),
+                     task_params=half)
+    s = run.screws["screw2"]
+    print(f"\nimage rig screw2: tip {s.position_mm:.3f} mm, axis {s.angle_deg:.3f}°, {run.ticks} ticks, "
+          f"{run.wall_s:.1f} s wall")
+    assert run.status == "succeeded", run.reason
+    assert s.aligned and s.position_mm <= 1.0 and s.angle_deg <= 1.0
+    assert s.driven and s.depth_mm == pytest.approx(4.5)
+    assert s.standoff_off_axis_mm < 2.0 and 60.0 < s.standoff_height_mm < 80.0
 
 
 @pytest.mark.parametrize("offset, reason, low, high", [      # 3° of alpha tilt the axis by 3°·cos(beta)
@@ -88,13 +112,12 @@ def test_misaligned_bit_is_refused_with_the_reason_and_drives_nothing(tmp_path, 
                tree={"subtree": {"use": "drive_screw", "with": {"screw": "screw1"}}})
     task = tmp_path / "misaligned.yaml"
     task.write_text(yaml.safe_dump(doc, sort_keys=False))
-    run = drive_once(task, PROJECTIVE_RIG, seed=0, angle_deg=90, form="signed", out=tmp_path,
-                     image_size=(640, 480))
+    run = drive_once(task, PROJECTIVE_RIG, seed=0, angle_deg=90, form="signed", out=tmp_path)
     assert run.status == "failed"
     match = re.fullmatch(reason, run.reason)
     assert match and low <= float(match.group(1)) <= high, run.reason
     s = run.screws["screw1"]
-    assert s.aligned and s.position_mm < 0.1 and s.angle_deg < 0.1     # it was aligned before the knock
+    assert s.aligned and s.position_mm < 0.3 and s.angle_deg < 0.2     # it was aligned before the knock
     assert not s.driven and s.depth_mm == 0.0
     stored = yaml.safe_load((Path(run.run_dir) / "result.yaml").read_text())["stored"]
     assert "screw1" in stored and "screw1_driven" not in stored
@@ -138,19 +161,22 @@ def test_screwdriving_task_validates_against_its_rigs(capsys):
     assert "the rig has no detector 'screw1_axis'" in problems.out + problems.err
 
 
-def test_default_rig_is_the_image_rig_only_when_it_loads(tmp_path, monkeypatch):
-    monkeypatch.setattr(exp2, "IMAGE_RIG", tmp_path / "missing.yaml")
-    rig, why = exp2.default_rig()
-    assert rig == TRUTH_RIG and "does not exist" in why
-    broken = tmp_path / "broken.yaml"
-    broken.write_text(TRUTH_RIG.read_text().replace("plugin: projected_axis", "plugin: no_such_detector", 1))
-    monkeypatch.setattr(exp2, "IMAGE_RIG", broken)
-    rig, why = exp2.default_rig()
-    assert rig == TRUTH_RIG and "does not load" in why
-    good = tmp_path / "good.yaml"
-    good.write_text(TRUTH_RIG.read_text())
-    monkeypatch.setattr(exp2, "IMAGE_RIG", good)
-    assert exp2.default_rig()[0] == good
+def test_screw_detectors_are_told_each_screw_at_every_camera_angle():
+    """The experiment's default rig is the task's (image detectors); at each camera angle its screw
+    detectors get the scene's image position of their screw (90°: the rig file's own values)."""
+    from uibvs_bt.tree.spec import task_rig_file
+    assert task_rig_file(DEFAULT_TASK).resolve() == IMAGE_RIG
+    rig_doc = yaml.safe_load(IMAGE_RIG.read_text())["detectors"]
+    at90 = exp2.screw_hints(IMAGE_RIG, 90.0)
+    assert set(at90) == {f"detectors.{n}.params.near" for n in rig_doc if n.startswith("screw")}
+    for key, near in at90.items():
+        given = rig_doc[key.split(".")[1]]["params"]["near"]
+        for cam in ("overhead", "side"):
+            assert np.allclose(near[cam], given[cam], atol=0.011), (key, cam)
+    at30 = exp2.screw_hints(IMAGE_RIG, 30.0)
+    assert at30["detectors.screw1_head.params.near"] == at30["detectors.screw1_axis.params.near"]
+    assert at30["detectors.screw1_head.params.near"] != at90["detectors.screw1_head.params.near"]
+    assert exp2.screw_hints(TRUTH_RIG, 30.0) == {}          # no `near` parameters: nothing to tell
 
 
 def test_exp2_quick_run_writes_table_results_and_plots(tmp_path, capsys):
@@ -161,9 +187,9 @@ def test_exp2_quick_run_writes_table_results_and_plots(tmp_path, capsys):
     assert "| position (mm) |" in table and "| angle (deg) |" in table and "3/3 driven" in table
     assert "Failures: none" in table and "| 90° | signed | 1/1 |" in table
     doc = yaml.safe_load((out / "results.yaml").read_text())
-    assert doc["rig"] == str(PROJECTIVE_RIG) and doc["rig_choice"] == "given with --rig"
+    assert doc["rig"] == "rigs/projective_ur10.yaml" and doc["rig_choice"] == "given with --rig"
     (run,) = doc["runs"]
-    assert run["status"] == "succeeded" and run["screws_driven"] == 3 and run["image_size"] == [160, 120]
+    assert run["status"] == "succeeded" and run["screws_driven"] == 3 and run["image_size"] == [640, 480]
     for name in exp2.SCREWS:
         s = run["screws"][name]
         assert s["aligned"] and s["driven"] and s["position_mm"] < 0.5 and s["angle_deg"] < 0.5

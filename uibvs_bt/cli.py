@@ -17,7 +17,7 @@ from .runner import EXIT_INVALID, EXIT_OK, run_task
 from .tree.build import render_dot, render_text
 from .tree.schema import plugins_markdown, task_schema
 from .tree.source import Diagnostic, InvalidFile
-from .tree.spec import load_task
+from .tree.spec import load_task, task_rig_file
 
 
 def _parse_sets(items: list[str]) -> tuple[dict, dict]:
@@ -38,13 +38,7 @@ def _parse_sets(items: list[str]) -> tuple[dict, dict]:
 def _rig_path(args, task_file: Path) -> Path | None:
     if getattr(args, "rig", None):
         return Path(args.rig)
-    # the task may name its default rig; read just that key without validating yet
-    try:
-        doc = yaml.safe_load(task_file.read_text()) or {}
-    except (OSError, yaml.YAMLError):
-        return None
-    rig = doc.get("rig") if isinstance(doc, dict) else None
-    return task_file.parent / rig if isinstance(rig, str) else None
+    return task_rig_file(task_file)
 
 
 def _print_diags(diags, stream=None) -> None:

@@ -642,6 +642,19 @@ class TaskLoader:
                     written[key] = (port.type_name, where)
 
 
+def task_rig_file(task_file) -> Path | None:
+    """The default rig a task file names (`rig:`, relative to the file), read without validating
+    the task (the rig is needed first: its roles check the task); None if it names none."""
+    import yaml
+    task_file = Path(task_file)
+    try:
+        doc = yaml.safe_load(task_file.read_text()) or {}
+    except (OSError, yaml.YAMLError):
+        return None
+    rig = doc.get("rig") if isinstance(doc, dict) else None
+    return task_file.parent / rig if isinstance(rig, str) else None
+
+
 def load_task(path, registry: Registry, rig_roles=None, overrides=None, include_path=None) -> TaskSpec:
     """Load and validate a task file (raises InvalidFile listing every problem)."""
     return TaskLoader(registry, rig_roles, include_path).load(path, overrides)
