@@ -80,19 +80,17 @@ def test_screw_is_aligned_from_a_stand_off_on_its_axis_and_driven_home(tmp_path)
 
 
 def test_image_detectors_align_and_drive_a_screw_on_rendered_frames(tmp_path):
-    """rigs/screwcell_rendered.yaml, every feature measured on rendered 320×240 frames (tip,
-    shaft axis, screw head and axis): the per-screw subtree aligns screw2 (tilted 20°) within
-    1 mm / 1° of the ground truth, so the screw model engages and the screw goes home. The pixel
-    tolerances are the task's scaled to the half resolution."""
+    """rigs/screwcell_rendered.yaml as the task runs it, every feature measured on rendered 640×480
+    frames (tip, shaft axis, screw head and axis): the per-screw subtree aligns screw2 (tilted
+    20°) within 1 mm / 1° of the ground truth, so the screw model engages and the screw goes home.
+    (At 320×240 the screw axis is only good to ~1°, about the engagement tolerance.) ~2 minutes."""
     task = one_screw_task(tmp_path, "screw2", IMAGE_RIG)
-    half = {"tolerance_px": 0.15, "locate_tolerance_px": 0.25, "standoff_tolerance_px": 1.0,
-            "retract_tolerance_px": 1.0}
-    run = drive_once(task, IMAGE_RIG, seed=2, angle_deg=90, form="signed", out=tmp_path, image_size=(320, 240),
-                     task_params=half)
+    run = drive_once(task, IMAGE_RIG, seed=0, angle_deg=90, form="signed", out=tmp_path)
     s = run.screws["screw2"]
     print(f"\nimage rig screw2: tip {s.position_mm:.3f} mm, axis {s.angle_deg:.3f}°, {run.ticks} ticks, "
           f"{run.wall_s:.1f} s wall")
     assert run.status == "succeeded", run.reason
+    assert run.image_size == [640, 480]
     assert s.aligned and s.position_mm <= 1.0 and s.angle_deg <= 1.0
     assert s.driven and s.depth_mm == pytest.approx(4.5)
     assert s.standoff_off_axis_mm < 2.0 and 60.0 < s.standoff_height_mm < 80.0
