@@ -27,10 +27,14 @@ its own surface) one flat inside colour is used.
 - `BladeCentre` (method `top_edge`, the default): the middle of the plate's top (cutting) edge,
   i.e. of its top face. Plate patches split by the tool are merged; the outline's four sides
   (convex hull → quadrilateral) are refined to sub-pixel lines from coverage profiles (tool pixels,
-  `occluder_hsv_*`, are not edges); the top face's centre line is the upper side moved inwards by
-  half the width of the lit top-face band (fitted from the brightness across the side; 0 when
-  seen edge-on); its crossings with the two end sides are projected to their 3-D middle with the
-  long sides' vanishing point. A box shows one end face: that end's side is the back edge and the
+  `occluder_hsv_*`, are not edges; a profile whose outer end is still plate-coloured is not used),
+  reaching as far off each rough side as the hull strays from it, then once more between the
+  fitted lines' corners (the quadrilateral cuts the outline's short top- and end-face sides, whose
+  width in px grows with the image size); the top face's centre line is the upper side moved
+  inwards by half the width of the lit top-face band (fitted from the brightness across the side,
+  over a depth of a quarter of the plate's image height, at least 6 px; 0 when seen edge-on); its
+  crossings with the two end sides are projected to their 3-D middle with the long sides'
+  vanishing point. A box shows one end face: that end's side is the back edge and the
   other the front edge, and the midpoint of the centre line's crossings with them is still the
   top face's middle. An end hidden (e.g. by the forceps in front) is not found.
 - `ConeVertex`: largest patch → contour → `cv2.HoughLinesWithAccumulator` on it → straight
@@ -64,14 +68,16 @@ tip (line-fit scatter and lever arm, or the spread of the staircase-consistent l
 Measured on synthetic images (anti-aliased shapes, blur σ 0.5–0.9 px, noise σ 2, see
 tests/test_vision_detectors.py): cone vertex median 0.04 px, max 0.19 px over 60 cones (rounded
 apex 3–7 px from the vertex); centroid ≤ 0.05 px; blade top-edge middle of a shaded box median
-0.06 px, max 0.11 px; forceps tip median 0.14 px, max 0.54 px; shadow tip median 0.14 px, max
+0.05 px, max 0.10 px; forceps tip median 0.14 px, max 0.54 px; shadow tip median 0.14 px, max
 0.29 px. On rendered dissector frames (pybullet TinyRenderer, no anti-aliasing, 320×240 and
 640×480, noise 0/2, blur 0/0.7; `python benchmarks/detectors.py`): cone vertex median ≤ 0.25 px,
 p95 ≤ 0.6 px; forceps tip median ≤ 0.38 px, p95 ≤ 0.76 px in the side view (overhead p95 up to
 1.2 px, and at 320×240 8–38 % not found where the tip is seen against the blade or crossing its
-edges); blade top-edge middle median ≤ 0.26 px, p95 ≤ 0.9 px; shadow tip median 0.5–1.0 px — the
-rendered shadow itself lies ~0.7 px off the geometric one and within ~1 mm of contact loses its
-tip to the shadow map.
+edges); blade top-edge middle median ≤ 0.32 px, p95 ≤ 0.61 px at 320×240 and median ≤ 0.28 px,
+p95 ≤ 0.51 px at 640×480 (960×720, 6 frames per goal: median ≤ 0.30 px, p95 ≤ 0.43 px) — mostly
+along the edge, where its end sides, near-vertical, are placed to ±0.5 px only in an aliased
+image; shadow tip median 0.5–1.0 px — the rendered shadow itself lies ~0.7 px off the geometric
+one and within ~1 mm of contact loses its tip to the shadow map.
 
 Limits: the silhouette must show the flanks — a cone seen nearly along its axis (e.g. an
 upright cone from a camera < 90° − half-angle off vertical) has its vertex inside the base

@@ -1341,9 +1341,11 @@ def _hmeet(l1, l2) -> np.ndarray | None:
     return p[:2] / p[2]
 
 
-def _quad_corners(mask: np.ndarray) -> np.ndarray | None:
+def _quad_corners(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
     """Four corners of the convex hull of a quadrilateral-like patch (all its pieces: an occluder
-    may split it), in hull order."""
+    may split it), in hull order, and for each side (corner k to k+1) how far the hull strays
+    from it (px): the short sides the quadrilateral cuts (a box's top and end faces seen
+    obliquely) make that several px, more the finer the image."""
     cs, _ = cv2.findContours(mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
     if not cs:
         return None
@@ -1355,10 +1357,23 @@ def _quad_corners(mask: np.ndarray) -> np.ndarray | None:
     for eps in np.linspace(0.005, 0.1, 40) * peri:
         q = cv2.approxPolyDP(hull, float(eps), True)
         if len(q) == 4:
-            return q.reshape(4, 2).astype(float)
+            q = q.reshape(4, 2).astype(float)
+            return q, _hull_deviation(hull.reshape(-1, 2).astype(float), q)
         if len(q) < 4:
             return None
     return None
+
+
+def _hull_deviation(hull: np.ndarray, quad: np.ndarray) -> np.ndarray:
+    """Per side of `quad`: the largest distance of the hull points nearest that side from it."""
+    d = np.empty((len(hull), 4))
+    for k in range(4):
+        a, b = quad[k], quad[(k + 1) % 4]
+        ab = b - a
+        f = np.clip((hull - a) @ ab / max(float(ab @ ab), 1e-12), 0.0, 1.0)
+        d[:, k] = np.linalg.norm(hull - (a + f[:, None] * ab), axis=1)
+    near = np.argmin(d, axis=1)
+    return np.array([d[near == k, k].max(initial=0.0) for k in range(4)])
 
 
 def _profiles(patch: Patch, base: np.ndarray, inward: np.ndarray, t: np.ndarray) -> np.ndarray:
@@ -1372,12 +1387,24 @@ def _profiles(patch: Patch, base: np.ndarray, inward: np.ndarray, t: np.ndarray)
 _SIDE_OUT_PX = 2.25   # the background of a side's edge is taken this far outside it
 
 
+def _other_chroma(colours: np.ndarray, c_in: np.ndarray) -> np.ndarray:
+    """Per colour (..., 3): is its chromaticity apart from the object's (c_in), i.e. not the
+    object itself at another brightness (same test as the shaded model of `mix_coverage`)?"""
+    a = c_in / max(float(np.linalg.norm(c_in)), 1e-9)
+    oo = np.maximum(np.einsum("...c,...c->...", colours, colours), 1e-9)
+    ao = colours @ a
+    return np.sqrt(np.maximum(oo - ao * ao, 0.0) / oo) >= _MIN_CHROMA_SIN
+
+
 def _side_line(patch: Patch, p0, p1, centroid, c_in, shaded: bool, blocked=None, R: float = 3.0,
-               trim: float = 0.15):
+               trim: float = 0.15, outside_chroma: bool = False):
     """Sub-pixel line of one straight side of a patch between rough corners p0, p1: (outward n, c,
-    rms, points) or None. Profiles across the side every pixel over its middle, coverage from the
-    colours against the profile's outer end (shaded model), edge = where the coverage integral
-    puts it; total-least-squares line through the edge points, trimmed."""
+    rms, points) or None. Profiles across the side every pixel over its middle, ±R px, coverage
+    from the colours against the profile's outer end (shaded model), edge = where the coverage
+    integral puts it; total-least-squares line through the edge points, trimmed. R must cover how
+    far the rough side is off the edge. `outside_chroma` (the background's chromaticity is not the
+    object's): a profile whose outer end has the object's chromaticity is not used — it lies on
+    the object, and a step in its shading (a lit face beside a shaded one) would pass for the edge."""
     L = float(np.linalg.norm(p1 - p0))
     if L < 6:
         return None
@@ -1396,6 +1423,8 @@ def _side_line(patch: Patch, p0, p1, centroid, c_in, shaded: bool, blocked=None,
     cov, _resid, gain = mix_coverage(prof, c_out, c_in, shaded)
     slack = 4.0 * image_noise(patch.rgb) * np.max(gain, axis=1)
     ok = inside & (cov[:, -2:].min(axis=1) > 0.8 - slack) & (np.abs(cov[:, :2]).max(axis=1) < 0.2 + slack)
+    if outside_chroma:
+        ok &= _other_chroma(prof[:, :2].mean(axis=1), c_in)
     ok &= np.all((cov > -0.3 - slack[:, None]) & (cov < 1.3 + slack[:, None]), axis=1)
     if blocked is not None:
         xi = np.clip(np.round(xy[..., 0]).astype(int), 0, w - 1)
@@ -1415,6 +1444,8 @@ def _side_line(patch: Patch, p0, p1, centroid, c_in, shaded: bool, blocked=None,
     bg2 = prof2[:, :3].mean(axis=1)
     cov2, _r2, gain2 = mix_coverage(prof2, np.broadcast_to(bg2[:, None, :], prof2.shape), c_in, shaded)
     ok &= np.abs(cov2[:, :3]).max(axis=1) < 0.1 + slack
+    if outside_chroma:
+        ok &= _other_chroma(bg2, c_in)
     ok &= np.all((xy2[..., 0] >= 0) & (xy2[..., 0] <= w - 1) & (xy2[..., 1] >= 0) & (xy2[..., 1] <= h - 1), axis=1)
     te = te - _SIDE_OUT_PX + (t2[-1] - 0.125 * (cov2[:, 1:] + cov2[:, :-1]).sum(axis=1))
     pts = base - te[:, None] * n
@@ -1482,9 +1513,9 @@ def _strip_width(patch: Patch, n, c, p0, p1, c_in, depth: float = 6.0, trim: flo
 
     inner = float(np.median(alpha[t > depth - 2.0]))
     best = None
-    for w0 in (0.5, 1.5, 3.0):
+    for w0 in np.array([0.5, 1.5, 3.0]) * (depth / 6.0):
         try:
-            r = least_squares(lambda th: model(th) - alpha, [float(alpha.max()), inner, w0],
+            r = least_squares(lambda th: model(th) - alpha, [float(alpha.max()), inner, float(w0)],
                               bounds=([0.0, 0.0, 0.0], [1e4, 1e4, depth - 1.0]))
         except ValueError:
             continue
@@ -1500,31 +1531,54 @@ def _strip_width(patch: Patch, n, c, p0, p1, c_in, depth: float = 6.0, trim: flo
 
 def plate_top_middle(patch: Patch, shaded: bool = True, blocked: np.ndarray | None = None) -> np.ndarray | str:
     """Middle of the top edge of an upright thin plate (a box), from its silhouette: the four
-    sides of the outline (convex hull → quadrilateral), each refined to a sub-pixel line → the top
+    sides of the outline (convex hull → quadrilateral), each refined to a sub-pixel line (profiles
+    as wide as the hull strays from the side), then again between those lines' corners → the top
     face's centre line = the upper long side moved inwards by half the width of the lit top face
     (`_strip_width`, 0 when seen edge-on) → its crossings with the two end sides → the image of
     their 3-D middle (harmonic conjugate of the long sides' vanishing point). A box shows one end
     face beside the front face: that end's side is the back edge, the other the front edge, and
     the midpoint of the centre line's crossings with them is still the top face's middle."""
-    quad = _quad_corners(patch.mask)
-    if quad is None:
+    found = _quad_corners(patch.mask)
+    if found is None:
         return "the plate's outline is not a quadrilateral"
+    quad, stray = found
     centroid = weighted_centroid(patch.mask)
     c_in = _interior_colour(patch)
+    # a profile still on the plate at its outer end is told by its colour (when the background's
+    # chromaticity differs from the plate's)
+    outside = patch.rgb[patch.mask == 0]
+    chroma = bool(shaded and len(outside) and _other_chroma(np.median(outside, axis=0), c_in))
     lines = []
     for i in range(4):
-        ln = _side_line(patch, quad[i], quad[(i + 1) % 4], centroid, c_in, shaded, blocked)
+        # the profiles reach as far off the rough side as the silhouette strays from it
+        ln = _side_line(patch, quad[i], quad[(i + 1) % 4], centroid, c_in, shaded, blocked,
+                        R=max(3.0, float(np.ceil(2.0 * stray[i] + 3.0)) / 2.0), outside_chroma=chroma)
         if ln is None:
             return (f"side {i + 1} of the plate's outline has too few clean edge points (hidden by another "
                     "object, cut by the image border or low contrast)")
         lines.append(ln)
+    # second pass between the fitted lines' corners: the hull's corners cut the silhouette's short
+    # sides (the top and end faces seen obliquely, a few px wide and wider the finer the image), so a
+    # rough side can run several px off its edge at one end, beyond the profiles' window
+    refined = [_hmeet(_hline(*lines[i - 1][:2]), _hline(*lines[i][:2])) for i in range(4)]
+    if all(q is not None for q in refined):
+        refined = np.array(refined)
+        if np.all(np.linalg.norm(refined - quad, axis=1) < 0.25 * min(
+                np.linalg.norm(quad - np.roll(quad, 1, axis=0), axis=1))):
+            second = [_side_line(patch, refined[i], refined[(i + 1) % 4], centroid, c_in, shaded, blocked,
+                                 outside_chroma=chroma) for i in range(4)]
+            if all(ln is not None for ln in second):
+                quad, lines = refined, second
     lens = [float(np.linalg.norm(quad[(i + 1) % 4] - quad[i])) for i in range(4)]
     pair = (0, 2) if lens[0] + lens[2] >= lens[1] + lens[3] else (1, 3)
     ends = tuple(k for k in range(4) if k not in pair)
     top_k = min(pair, key=lambda k: lines[k][0][1])           # outward normal most upwards
     bot_k = pair[0] if top_k == pair[1] else pair[1]
     n, c = lines[top_k][0], lines[top_k][1]
-    w = _strip_width(patch, n, c, quad[top_k], quad[(top_k + 1) % 4], c_in, blocked=blocked)
+    # the band's width grows with the image's resolution: profiles deep enough to see past it
+    height = abs(float(n @ (0.5 * (quad[bot_k] + quad[(bot_k + 1) % 4]))) - c)
+    depth = max(6.0, 0.25 * height)
+    w = _strip_width(patch, n, c, quad[top_k], quad[(top_k + 1) % 4], c_in, depth=depth, blocked=blocked)
     mid_line = _hline(n, c - 0.5 * w)
     E = [_hmeet(mid_line, _hline(lines[k][0], lines[k][1])) for k in ends]
     if E[0] is None or E[1] is None:

@@ -11,6 +11,8 @@ params:
   tolerance_px: 0.2           # point servo tolerance per camera
   lost_ticks: 30              # frames a servo may coast on its last step while a feature is unseen
   tray_offset: {x: -6400, y: 5000, z: -1000}   # counts from the blade centre to ~2 mm above a free tray area
+  shadow_stop_px: 8           # tip-to-shadow distance (side image px, ~0.7 mm at 320x240) where the tray
+                              # servo stops short; it scales with the image: 16 at 640x480
 subtrees:
   calibrate_point:
     params: {goal_detector: null, label: null}
@@ -49,6 +51,6 @@ tree:
                 speed: "${speed}"
                 tolerance_px: 1.0      # where it stops short does not matter: the line fit decides
                 probe_step: 1000       # ±0.5 mm: a probe well above the detectors' noise
-                stop_px: 8             # the tip hides its shadow in the last ~4 px: stop short,
+                stop_px: "${shadow_stop_px}"   # the tip hides its shadow in the last ~0.4 mm: stop short,
                 max_final_move: 2000   # then a line fitted to the descent covers the rest (≤ 1 mm)
             - store_joints: {name: "store tray", label: tray, axes: [z]}

@@ -77,6 +77,25 @@ def test_blade_top_edge_middle_on_rendered_frames(frames):
     assert np.median(e) < 0.4 and e.max() < 1.0
 
 
+def test_blade_top_edge_middle_does_not_drift_with_resolution():
+    """At 640×480 (the rig's settings otherwise: no noise, no blur) the blade's top and end faces,
+    seen obliquely, are twice as many pixels wide as at 320×240: the outline's rough corners then
+    cut them by more than the edge profiles reach, and the lit top face is wider than the profiles
+    used to look. The middle of the top edge used to slide along it by ~1 px overhead and ~1.9 px
+    in the side view here (the two views disagreed and the blade servo stalled)."""
+    world = dissector_world(seed=0, image_size=(640, 480))
+    try:
+        for cam in world.camera_names:
+            fr = Frame(cam, 0, 0.0, world.render(cam), world.project(cam))
+            d = BladeCentre({}).detect(fr)
+            assert d.found, (cam, d.reason)
+            err = float(np.linalg.norm(d.points[0] - fr.projections["blade_centre"]))
+            print(f"\nblade_centre at 640x480, {cam}: {err:.3f} px")
+            assert err < 0.3, (cam, err)
+    finally:
+        world.close()
+
+
 def test_shadow_tip_on_rendered_frames(frames):
     """Side view, tip 1.5–2.5 mm above the tray (planar shadows: the rendered shadow is exact)."""
     e = _errors(frames, TaperTip({"mode": "shadow"}), "tool_shadow", views=("side",), goals=("tray_point",))
