@@ -4,6 +4,11 @@ scenes, a small coarse-to-fine heatmap CNN (torch), its training, and detector p
     python -m uibvs_learned.data  --n 6000 --out runs/learned/train.npz     # render a data set
     python -m uibvs_learned.train --data runs/learned/train.npz ...         # train, evaluate, ship
 
+Shipped weights: `dissector_keypoints` (EXP-1: forceps_tip, blade_centre) and
+`screwcell_keypoints` (EXP-2: tool_tip, and screw_head / screw_shank read in a window around a
+screw's approximate image position — `--scene screwcell` for the data; detectors
+`learned_keypoint` and `learned_axis`, rig rigs/screwcell_learned.yaml).
+
 Importing this package (or `uibvs_learned.data`, or `uibvs_learned.plugin` for the registry)
 does not import torch: only building a model or a learned detector does.
 """

@@ -19,6 +19,26 @@ L1 loss on the soft-argmax point, a cross-entropy against a Gaussian heatmap (σ
 keeps the softmax unimodal, and a binary cross-entropy on visibility. The reported confidence is
 min(coarse, fine) presence probability: both stages must agree that the keypoint is there.
 
+Windowed keypoints (several instances of one object in view, e.g. the three screws of EXP-2).
+A soft-argmax channel gives one point per image, so a channel cannot mean "a screw head" when
+three are in view. Keypoints listed in `ModelConfig.windowed` are therefore not looked for by the
+coarse stage at all: the caller says roughly where the object is (`detect_windows(images,
+centres)`: the `near` position of the rig, as the OpenCV screw detectors take it), and the fine
+net reads them in the 96×96 crop centred there. Their meaning is "the instance whose *anchor*
+(the first windowed keypoint, `screw_head`) is nearest the crop centre"; the other windowed
+keypoints (`screw_shank`) belong to that instance. Training (train.py) shows the fine net crops
+centred on an instance's anchor plus an offset of up to `window_radius_px` (28 px at 320×240, 7 %
+of the diagonal) but never more than `window_sep_frac` (40 %) of the distance to another
+instance's anchor, so the target is always clearly the nearest one; crops with no anchor within
+the radius + 12 px teach "not here" (in between: not scored). The window is then re-centred on the found anchor (`window_passes`,
+3), which keeps the same instance nearest; a pass whose anchor is not found keeps the previous
+centre. Confidence is the minimum over the passes. So `near` must be within the radius of the
+head and nearer to it than 40 % of the way to any other screw's head — true of the rig's `near`
+fractions (rounded to 0.01) and screws 40–70 px apart. Why not the alternatives: one channel per
+screw would tie the model to one layout and view (which screw is which is the operator's choice,
+not something in the image); several peaks per channel (heatmap maxima) lose the soft-argmax's
+sub-pixel accuracy and still need `near` to name the screw.
+
 Weight files (`save_weights` / `load_weights`) are `torch.save` dictionaries loaded with
 `weights_only=True` (no code runs on load), parameters stored as float16 (half the size; the
 held-out figures in the model card are measured after that rounding).
@@ -179,16 +199,33 @@ class ModelConfig:
     coarse: NetConfig = field(default_factory=lambda: NetConfig((12, 16, 32, 48), 4))
     fine: NetConfig = field(default_factory=lambda: NetConfig((16, 24, 32, 64), 2))
     refine_passes: int = 2
+    windowed: tuple[str, ...] = ()      # keypoints read in a window around a given position; [0] = anchor
+    window_passes: int = 3
+    window_radius_px: float = 28.0      # trained reach from the window centre to the anchor (work px)
+    window_sep_frac: float = 0.4        # ... and at most this fraction of the way to another instance
+
+    def __post_init__(self):
+        bad = [k for k in self.windowed if k not in self.keypoints]
+        if bad:
+            raise ValueError(f"windowed keypoints {bad} are not keypoints of the model ({list(self.keypoints)})")
+
+    @property
+    def global_keypoints(self) -> tuple[str, ...]:
+        """Keypoints the coarse stage finds in the whole image."""
+        return tuple(k for k in self.keypoints if k not in self.windowed)
 
     def to_dict(self) -> dict:
         d = asdict(self)
         d["keypoints"] = list(self.keypoints)
+        d["windowed"] = list(self.windowed)
         return d
 
     @classmethod
     def from_dict(cls, d: dict) -> "ModelConfig":
         return cls(tuple(d["keypoints"]), NetConfig(tuple(d["coarse"]["widths"]), int(d["coarse"]["out_stride"])),
-                   NetConfig(tuple(d["fine"]["widths"]), int(d["fine"]["out_stride"])), int(d.get("refine_passes", 2)))
+                   NetConfig(tuple(d["fine"]["widths"]), int(d["fine"]["out_stride"])), int(d.get("refine_passes", 2)),
+                   tuple(d.get("windowed", ())), int(d.get("window_passes", 3)),
+                   float(d.get("window_radius_px", 28.0)), float(d.get("window_sep_frac", 0.4)))
 
 
 @dataclass
@@ -200,6 +237,18 @@ class KeypointResult:
     coarse_points: np.ndarray       # (B, K, 2)
     coarse_confidence: np.ndarray   # (B, K)
     fine_confidence: np.ndarray     # (B, K)
+    seconds: float = 0.0
+
+
+@dataclass
+class WindowResult:
+    """Per window: the windowed keypoints (u, v) px in the original frame, their confidence (min over
+    the passes), and the last pass's crop centre (original px)."""
+
+    points: np.ndarray              # (N, Kw, 2)
+    confidence: np.ndarray          # (N, Kw)
+    centres: np.ndarray             # (N, 2)
+    keypoints: tuple[str, ...] = ()
     seconds: float = 0.0
 
 
@@ -238,7 +287,8 @@ class KeypointModel(nn.Module):
 
     @torch.no_grad()
     def detect(self, images: Sequence[np.ndarray], refine_passes: int | None = None) -> KeypointResult:
-        """Every keypoint in each image (any size; RGB uint8): coarse, then `refine_passes` fine crops."""
+        """Every global keypoint in each image (any size; RGB uint8): coarse, then `refine_passes`
+        fine crops. Windowed keypoints (`detect_windows`) come out as NaN with confidence 0."""
         t0 = time.perf_counter()
         self.eval()
         work, scale = to_work_size(images)
@@ -248,24 +298,67 @@ class KeypointModel(nn.Module):
         c_conf = torch.sigmoid(cpres).cpu().numpy().astype(np.float64)
         pts = cpts.copy()
         f_conf = np.ones((B, K))
-        idx_img = np.repeat(np.arange(B), K)
-        idx_kp = np.tile(np.arange(K), B)
+        glob = np.array([k for k, name in enumerate(self.keypoints) if name not in self.config.windowed], np.int64)
+        G = len(glob)
+        idx_img = np.repeat(np.arange(B), G)
+        idx_kp = np.tile(glob, B)
         passes = self.config.refine_passes if refine_passes is None else int(refine_passes)
-        for _ in range(max(passes, 0)):
-            centres = pts.reshape(B * K, 2)
+        for _ in range(max(passes, 0) if G else 0):
+            centres = pts[:, glob].reshape(B * G, 2)
             centres = np.clip(np.nan_to_num(centres), [0, 0], [WORK_SIZE[0] - 1, WORK_SIZE[1] - 1])
             origins = crop_origins(centres)
             crops = cut_crops(work, idx_img, origins)
             fpts, fpres, _ = self.fine_forward(crops)
-            sel = np.arange(B * K)
+            sel = np.arange(B * G)
             fp = fpts.cpu().numpy()[sel, idx_kp].astype(np.float64) + origins
-            pts = fp.reshape(B, K, 2)
-            f_conf = torch.sigmoid(fpres).cpu().numpy()[sel, idx_kp].astype(np.float64).reshape(B, K)
+            pts[:, glob] = fp.reshape(B, G, 2)
+            f_conf[:, glob] = torch.sigmoid(fpres).cpu().numpy()[sel, idx_kp].astype(np.float64).reshape(B, G)
         conf = np.minimum(c_conf, f_conf) if passes > 0 else c_conf
+        if len(glob) < K:
+            win = np.setdiff1d(np.arange(K), glob)
+            pts[:, win] = np.nan
+            cpts[:, win] = np.nan
+            conf[:, win] = c_conf[:, win] = f_conf[:, win] = 0.0
 
         def back(p):
             return (p + 0.5) * scale[:, None, :] - 0.5
         return KeypointResult(back(pts), conf, back(cpts), c_conf, f_conf, time.perf_counter() - t0)
+
+    @torch.no_grad()
+    def detect_windows(self, images: Sequence[np.ndarray], image_index, centres, passes: int | None = None,
+                       anchor_threshold: float = 0.5) -> WindowResult:
+        """The windowed keypoints of the instance nearest each window centre (see the module
+        docstring): window n is in images[image_index[n]] around centres[n] (original px)."""
+        t0 = time.perf_counter()
+        self.eval()
+        win = [self.keypoints.index(k) for k in self.config.windowed]
+        if not win:
+            raise ValueError(f"the model has no windowed keypoints (it has {', '.join(self.keypoints)})")
+        idx = np.asarray(image_index, np.int64).reshape(-1)
+        c = np.asarray(centres, float).reshape(-1, 2)
+        N, Kw = len(idx), len(win)
+        if N == 0:
+            return WindowResult(np.zeros((0, Kw, 2)), np.zeros((0, Kw)), np.zeros((0, 2)), self.config.windowed)
+        work, scale = to_work_size(images)
+        s = scale[idx]
+        start = np.clip((c + 0.5) / s - 0.5, [0, 0], [WORK_SIZE[0] - 1, WORK_SIZE[1] - 1])
+        centre = start.copy()
+        conf = np.ones((N, Kw))
+        pts = np.full((N, Kw, 2), np.nan)
+        reach = 1.5 * self.config.window_radius_px
+        n_pass = self.config.window_passes if passes is None else int(passes)
+        for _ in range(max(n_pass, 1)):
+            origins = crop_origins(centre)
+            crops = cut_crops(work, idx, origins)
+            fpts, fpres, _ = self.fine_forward(crops)
+            pts = fpts.cpu().numpy()[:, win].astype(np.float64) + origins[:, None, :]
+            conf = np.minimum(conf, torch.sigmoid(fpres).cpu().numpy()[:, win].astype(np.float64))
+            p_anchor = torch.sigmoid(fpres[:, win[0]]).cpu().numpy()
+            ok = (p_anchor >= anchor_threshold) & (np.linalg.norm(pts[:, 0] - start, axis=1) <= reach)
+            last = centre
+            centre = np.where(ok[:, None], np.clip(pts[:, 0], [0, 0], [WORK_SIZE[0] - 1, WORK_SIZE[1] - 1]), centre)
+        out = (pts + 0.5) * s[:, None, :] - 0.5
+        return WindowResult(out, conf, (last + 0.5) * s - 0.5, self.config.windowed, time.perf_counter() - t0)
 
 
 # -- weight files ---------------------------------------------------------------------------------
@@ -319,6 +412,7 @@ def load_weights(path: str | Path, device: str = "cpu") -> KeypointModel:
     return model
 
 
-__all__ = ["KeypointModel", "ModelConfig", "NetConfig", "HeatmapNet", "KeypointResult", "WeightsError",
+__all__ = ["KeypointModel", "ModelConfig", "NetConfig", "HeatmapNet", "KeypointResult", "WindowResult",
+           "WeightsError",
            "soft_argmax", "save_weights", "load_weights", "cut_crops", "crop_origins", "downsample",
            "to_work_size", "normalise", "WORK_SIZE", "CROP_SIZE", "CROP_JITTER_PX", "COARSE_DOWNSAMPLE"]

@@ -9,6 +9,20 @@ a rig error naming the file.
 `learned_keypoint` detectors that use the same weight file share one loaded model and a small
 cache of results per image, so a rig whose `forceps_tip` and `blade_centre` roles both use the
 shipped model runs it once per frame; `detect_batch` runs both cameras' frames in one batch.
+
+Windowed keypoints (the screw cell model `screwcell_keypoints`: `screw_head`, `screw_shank`; see
+`uibvs_learned.model`) name no single point of the image — there are three screws — so a detector
+of one says which screw it means as the OpenCV screw detectors do (plugins/vision_screw.py):
+`near`, per camera, the approximate image position of the screw's head as fractions of the image
+width and height. The model reads head and shank in a window centred there, for the screw whose
+head is nearest; the head must come out within `max_offset_frac` of the image diagonal of `near`
+(default: the reach the model was trained for plus 25 %, ~9 %), else "not found". `screwN_head`
+and `screwN_axis` detectors with the same `near` share one window per frame.
+
+`learned_axis` reports two keypoints as an image axis — points [from, to], angle atan2(dv, du)
+from `from_keypoint` to `to_keypoint` (default screw_shank → screw_head: the convention of
+`screw_axis` in plugins/vision_screw.py and of `projected_axis` from screwN_shank to screwN_head),
+confidence the lower of the two; not found when either is.
 """
 from __future__ import annotations
 
@@ -25,6 +39,9 @@ from pydantic import BaseModel, ConfigDict, Field
 from uibvs_bt.interfaces import Detection, Frame, RigContext
 
 from . import DEFAULT_WEIGHTS, resolve_weights
+
+SCREWCELL_WEIGHTS = "screwcell_keypoints"     # the shipped EXP-2 model (tool_tip, screw_head, screw_shank)
+_MAX_OFFSET_SLACK = 1.25                      # default max_offset_frac = trained reach x this
 
 
 def _params(cls, params):
@@ -49,6 +66,8 @@ class _SharedModel:
         self.model = model
         self.results: OrderedDict[bytes, tuple[np.ndarray, np.ndarray]] = OrderedDict()
         self.keep = 16            # latest images' results kept (a few frames of every camera)
+        self.windows: OrderedDict[bytes, tuple[np.ndarray, np.ndarray]] = OrderedDict()
+        self.keep_windows = 48    # a few frames' windows of every camera and screw
         self.lock = threading.Lock()
 
     @classmethod
@@ -91,8 +110,133 @@ class _SharedModel:
                     self.results.popitem(last=False)
             return [out[k] for k in keys]
 
+    def run_windows(self, images: list[np.ndarray], centres: list[np.ndarray], passes: int | None):
+        """(windowed points (Kw, 2), confidences (Kw,)) per image for a window at each centre
+        (original px), cached by image content and centre."""
+        tag = bytes([passes if passes is not None else 255, 0x57])
+        keys = [_image_key(img) + np.round(np.asarray(c, float), 3).tobytes() + tag for img, c in zip(images, centres)]
+        with self.lock:
+            out = {k: self.windows[k] for k in keys if k in self.windows}
+            todo = [i for i, k in enumerate(keys) if k not in out]
+            if todo:
+                res = self.model.detect_windows([images[i] for i in todo], np.arange(len(todo)),
+                                                np.array([centres[i] for i in todo], float), passes=passes)
+                for j, i in enumerate(todo):
+                    out[keys[i]] = self.windows[keys[i]] = (res.points[j], res.confidence[j])
+                while len(self.windows) > self.keep_windows:
+                    self.windows.popitem(last=False)
+            return [out[k] for k in keys]
 
-class LearnedKeypoint:
+
+def _image_problem(name: str, f: Frame) -> str | None:
+    img = f.image
+    if img is None:
+        return f"{name}: frame from {f.camera!r} has no image"
+    if not (isinstance(img, np.ndarray) and img.ndim == 3 and img.shape[2] >= 3 and img.dtype == np.uint8):
+        shape = getattr(img, "shape", None)
+        return f"{name}: expected an RGB uint8 image, got {getattr(img, 'dtype', type(img).__name__)} {shape}"
+    return None
+
+
+def _resolve_keypoint(model, requested: str | None, role: str | None, weights: str, param: str = "keypoint") -> str:
+    """The model keypoint a detector reports: `requested`, else the rig role's name, or the windowed
+    keypoint whose instances include the role's name (role screw2_head -> screw_head)."""
+    names = model.keypoints
+    if requested is not None:
+        if requested not in names:
+            raise ValueError(f"{param}: {requested!r} is not a keypoint of {weights!r} (it has {', '.join(names)})")
+        return requested
+    if role is None:
+        if len(names) != 1:
+            raise ValueError(f"{param}: not given and no rig role to default to; the model has {', '.join(names)}")
+        return names[0]
+    if role in names:
+        return role
+    instances = ((model.meta or {}).get("data") or {}).get("instances") or {}
+    for k, members in instances.items():
+        if role in members and k in names:
+            return k
+    raise ValueError(f"{param} (defaulted to the role name {role!r}): {role!r} is not a keypoint of {weights!r} "
+                     f"(it has {', '.join(names)})")
+
+
+class _Window:
+    """Which instance a detector of windowed keypoints means: `near` per camera, checked at build."""
+
+    def __init__(self, model, near: dict, max_offset_frac: float | None, keypoints: list[str], name: str):
+        win = model.config.windowed
+        inside = [k for k in keypoints if k in win]
+        self.name = name
+        self.active = bool(inside)
+        if inside and len(inside) != len(keypoints):
+            raise ValueError(f"{', '.join(keypoints)}: cannot mix windowed ({', '.join(inside)}) and whole-image "
+                             "keypoints in one detector")
+        if self.active and not near:
+            raise ValueError(f"{inside[0]} is found in a window around the object's approximate image position (one "
+                             f"of several in view): give `near` per camera, e.g. {{overhead: [0.5, 0.54], side: "
+                             f"[0.32, 0.69]}} (fractions of the image width and height of its {win[0]})")
+        if near and not self.active:
+            raise ValueError(f"near: only for windowed keypoints ({', '.join(win) or 'this model has none'}); "
+                             f"{', '.join(keypoints)} is found in the whole image")
+        for cam, (fu, fv) in near.items():
+            if not (0.0 <= fu <= 1.0 and 0.0 <= fv <= 1.0):
+                raise ValueError(f"near.{cam}: expected fractions of the image size in 0..1, got [{fu}, {fv}]")
+        self.near = {k: (float(v[0]), float(v[1])) for k, v in near.items()}
+        if max_offset_frac is None and self.active:
+            from .model import WORK_SIZE
+            max_offset_frac = _MAX_OFFSET_SLACK * model.config.window_radius_px / float(np.hypot(*WORK_SIZE))
+        self.max_offset_frac = max_offset_frac
+        self.index = [win.index(k) for k in keypoints] if self.active else []
+        self.anchor = win[0] if win else None
+
+    def centre(self, f: Frame) -> np.ndarray | str:
+        cam = str(getattr(f, "camera", ""))
+        if cam not in self.near:
+            return f"{self.name}: no `near` position for camera {cam!r} (have: {', '.join(self.near) or 'none'})"
+        h, w = f.image.shape[:2]
+        fu, fv = self.near[cam]
+        return np.array([fu * (w - 1), fv * (h - 1)])
+
+    def run(self, shared, frames: list[Frame], passes: int | None, thr: float):
+        """Per frame: (points (Kw, 2), conf (Kw,)) of this window, or a not-found reason."""
+        out: list = [None] * len(frames)
+        imgs, cents, where = [], [], []
+        for i, f in enumerate(frames):
+            bad = _image_problem(self.name, f)
+            c = bad if bad else self.centre(f)
+            if isinstance(c, str):
+                out[i] = c
+            else:
+                imgs.append(f.image)
+                cents.append(c)
+                where.append(i)
+        for i, c, (pts, conf) in zip(where, cents, shared.run_windows(imgs, cents, passes) if imgs else []):
+            f = frames[i]
+            h, w = f.image.shape[:2]
+            lim = self.max_offset_frac * float(np.hypot(w, h))
+            off = float(np.linalg.norm(pts[0] - c))
+            if conf[0] >= thr and off > lim:
+                cam = str(f.camera)
+                fu, fv = self.near[cam]
+                out[i] = (f"{self.name}: the {self.anchor} found is {off:.0f} px from near.{cam} = [{fu:g}, {fv:g}] "
+                          f"(max_offset_frac {self.max_offset_frac:.3g} = {lim:.0f} px): another one, or `near` is off")
+            else:
+                out[i] = (pts, conf)
+        return out
+
+
+class _ModelDetector:
+    """What the learned detectors share: one model per weight file, frames detected in batches."""
+
+    @property
+    def model(self):
+        return self._shared.model
+
+    def detect(self, frame: Frame) -> Detection:
+        return self.detect_batch([frame])[0]
+
+
+class LearnedKeypoint(_ModelDetector):
     """Learned keypoint (coarse-to-fine heatmap CNN, torch): sub-pixel point with confidence; not found below the threshold."""
 
     class Params(BaseModel):
@@ -111,6 +255,16 @@ class LearnedKeypoint:
         threads: int | None = Field(1, ge=1, description="torch CPU threads (process-wide); the model is small, and "
                                                          "two threads on a busy 2-core machine are several times "
                                                          "slower than one; None = torch's default")
+        near: dict[str, tuple[float, float]] = Field(
+            default_factory=dict, description="windowed keypoints only (screw_head, screw_shank of "
+                                              "screwcell_keypoints): per camera name, the approximate image position "
+                                              "of this screw's head as [fraction of the width, fraction of the "
+                                              "height]; the screw whose head is nearest to it is reported")
+        max_offset_frac: float | None = Field(None, gt=0.0, le=1.5, description="with `near`: the head found must be "
+                                              "within this fraction of the image diagonal of it; None = the reach the "
+                                              "model was trained for plus 25 % (~0.09)")
+        window_passes: int | None = Field(None, ge=1, le=6, description="windowed keypoints: crops re-centred on the "
+                                                                        "head found; None = the model's (3)")
 
     name = "learned_keypoint"
 
@@ -118,55 +272,120 @@ class LearnedKeypoint:
         p = self.params = _params(type(self), params)
         role = (context.shared.get("role") if context is not None else None)
         self._shared = _SharedModel.get(p.weights, p.device, p.threads)
-        names = self._shared.model.keypoints
-        kp = p.keypoint or role
-        if kp is None:
-            if len(names) != 1:
-                raise ValueError(f"keypoint: not given and no rig role to default to; the model has "
-                                 f"{', '.join(names)}")
-            kp = names[0]
-        if kp not in names:
-            src = "keypoint" if p.keypoint else f"keypoint (defaulted to the role name {kp!r})"
-            raise ValueError(f"{src}: {kp!r} is not a keypoint of {p.weights!r} (it has {', '.join(names)})")
-        self.keypoint = kp
-        self._k = names.index(kp)
-
-    @property
-    def model(self):
-        return self._shared.model
-
-    def detect(self, frame: Frame) -> Detection:
-        return self.detect_batch([frame])[0]
+        model = self._shared.model
+        self.keypoint = _resolve_keypoint(model, p.keypoint, role, p.weights)
+        self._k = model.keypoints.index(self.keypoint)
+        self._window = _Window(model, p.near, p.max_offset_frac, [self.keypoint], self.name)
 
     def detect_batch(self, frames: list[Frame]) -> list[Detection]:
         """All frames (e.g. both cameras') through the model in one batch."""
-        out: list[Detection | None] = [None] * len(frames)
-        images, where = [], []
-        for i, f in enumerate(frames):
-            img = f.image
-            if img is None:
-                out[i] = Detection.not_found(f"{self.name}: frame from {f.camera!r} has no image")
-            elif not (isinstance(img, np.ndarray) and img.ndim == 3 and img.shape[2] >= 3 and img.dtype == np.uint8):
-                shape = getattr(img, "shape", None)
-                out[i] = Detection.not_found(f"{self.name}: expected an RGB uint8 image, got "
-                                             f"{getattr(img, 'dtype', type(img).__name__)} {shape}")
+        thr = self.params.confidence_threshold
+        return [r if isinstance(r, Detection) else _point_detection(self.name, self.keypoint, r[0], r[1], img, thr)
+                for r, img in zip(_keypoint_results(self, frames, [self._k]), (f.image for f in frames))]
+
+
+def _keypoint_results(det, frames: list[Frame], k: list[int]) -> list:
+    """Per frame: (points (len(k), 2), confidences) of model keypoints `k` or a not-found Detection;
+    windowed keypoints through `det._window`, the others through the whole-image model."""
+    if det._window.active:
+        res = det._window.run(det._shared, frames, det.params.window_passes, det.params.confidence_threshold)
+        ix = det._window.index
+        return [Detection.not_found(r) if isinstance(r, str) else (r[0][ix], r[1][ix]) for r in res]
+    out: list = [None] * len(frames)
+    images, where = [], []
+    for i, f in enumerate(frames):
+        bad = _image_problem(det.name, f)
+        if bad:
+            out[i] = Detection.not_found(bad)
+        else:
+            images.append(f.image)
+            where.append(i)
+    if images:
+        for i, (pts, conf) in zip(where, det._shared.run(images, det.params.refine_passes)):
+            out[i] = (pts[k], conf[k])
+    return out
+
+
+def _point_detection(name: str, keypoint: str, pts, conf, img, thr: float) -> Detection:
+    c = float(conf[0])
+    u, v = pts[0]
+    h, w = img.shape[:2]
+    if c < thr:
+        return Detection.not_found(f"{name}: {keypoint} confidence {c:.2f} < {thr:g}")
+    if not (np.isfinite(u) and np.isfinite(v) and -0.5 <= u <= w - 0.5 and -0.5 <= v <= h - 0.5):
+        return Detection.not_found(f"{name}: {keypoint} predicted outside the image ({u:.1f}, {v:.1f})")
+    return Detection(True, np.array([[u, v]], dtype=float), confidence=c)
+
+
+class LearnedAxis(_ModelDetector):
+    """Learned image axis (keypoint CNN, torch): [from, to] points of two learned keypoints, angle from -> to (default the screw shank -> head)."""
+
+    class Params(BaseModel):
+        model_config = ConfigDict(extra="forbid")
+
+        weights: str = Field(SCREWCELL_WEIGHTS, description="weight file: a path, or the name of a file shipped in "
+                                                            "uibvs_learned/weights (default: the EXP-2 screw-cell "
+                                                            "model)")
+        from_keypoint: str = Field("screw_shank", description="keypoint of points[0] (the axis starts here)")
+        to_keypoint: str = Field("screw_head", description="keypoint of points[1]; angle = atan2(dv, du) from "
+                                                           "points[0] to points[1]")
+        near: dict[str, tuple[float, float]] = Field(
+            default_factory=dict, description="windowed keypoints: per camera name, the approximate image position of "
+                                              "this screw's head as [fraction of the width, fraction of the height]; "
+                                              "the screw whose head is nearest to it is reported")
+        max_offset_frac: float | None = Field(None, gt=0.0, le=1.5, description="with `near`: the head found must be "
+                                              "within this fraction of the image diagonal of it; None = the reach the "
+                                              "model was trained for plus 25 % (~0.09)")
+        confidence_threshold: float = Field(0.5, ge=0.0, le=1.0, description="either keypoint's confidence below "
+                                                                              "this = not found")
+        min_length_px: float = Field(1.0, ge=0.0, description="points closer than this (px) = not found (no "
+                                                              "direction)")
+        device: str = Field("cpu", description="torch device the model runs on (cpu; cuda:0 where available)")
+        refine_passes: int | None = Field(None, ge=0, le=4, description="whole-image keypoints: fine-crop passes; "
+                                                                        "None = the model's default (2)")
+        window_passes: int | None = Field(None, ge=1, le=6, description="windowed keypoints: crops re-centred on the "
+                                                                        "head found; None = the model's (3)")
+        threads: int | None = Field(1, ge=1, description="torch CPU threads (process-wide); None = torch's default")
+
+    name = "learned_axis"
+
+    def __init__(self, params=None, context: RigContext | None = None):
+        p = self.params = _params(type(self), params)
+        self._shared = _SharedModel.get(p.weights, p.device, p.threads)
+        model = self._shared.model
+        self.keypoints = [_resolve_keypoint(model, p.from_keypoint, None, p.weights, "from_keypoint"),
+                          _resolve_keypoint(model, p.to_keypoint, None, p.weights, "to_keypoint")]
+        if self.keypoints[0] == self.keypoints[1]:
+            raise ValueError(f"from_keypoint and to_keypoint are both {self.keypoints[0]!r}")
+        self._k = [model.keypoints.index(k) for k in self.keypoints]
+        self._window = _Window(model, p.near, p.max_offset_frac, self.keypoints, self.name)
+
+    def detect_batch(self, frames: list[Frame]) -> list[Detection]:
+        """All frames (e.g. both cameras') through the model in one batch."""
+        thr = self.params.confidence_threshold
+        out = []
+        for r, f in zip(_keypoint_results(self, frames, self._k), frames):
+            if isinstance(r, Detection):
+                out.append(r)
+                continue
+            pts, conf = r
+            low = int(np.argmin(conf))
+            h, w = f.image.shape[:2]
+            if conf[low] < thr:
+                out.append(Detection.not_found(f"{self.name}: {self.keypoints[low]} confidence {conf[low]:.2f} < {thr:g}"))
+            elif not (np.all(np.isfinite(pts)) and np.all(pts >= -0.5) and np.all(pts[:, 0] <= w - 0.5)
+                      and np.all(pts[:, 1] <= h - 0.5)):
+                out.append(Detection.not_found(f"{self.name}: a point predicted outside the image "
+                                               f"({np.round(pts, 1).tolist()})"))
             else:
-                images.append(img)
-                where.append(i)
-        if images:
-            thr = self.params.confidence_threshold
-            for i, img, (pts, conf) in zip(where, images, self._shared.run(images, self.params.refine_passes)):
-                c = float(conf[self._k])
-                u, v = pts[self._k]
-                h, w = img.shape[:2]
-                if c < thr:
-                    out[i] = Detection.not_found(f"{self.name}: {self.keypoint} confidence {c:.2f} < {thr:g}")
-                elif not (np.isfinite(u) and np.isfinite(v) and -0.5 <= u <= w - 0.5 and -0.5 <= v <= h - 0.5):
-                    out[i] = Detection.not_found(f"{self.name}: {self.keypoint} predicted outside the image "
-                                                 f"({u:.1f}, {v:.1f})")
+                d = pts[1] - pts[0]
+                if float(np.hypot(*d)) < self.params.min_length_px:
+                    out.append(Detection.not_found(f"{self.name}: {self.keypoints[0]} and {self.keypoints[1]} "
+                                                   f"{np.hypot(*d):.2f} px apart (< min_length_px)"))
                 else:
-                    out[i] = Detection(True, np.array([[u, v]], dtype=float), confidence=c)
-        return out  # type: ignore[return-value]
+                    out.append(Detection(True, np.array(pts, float), angle=float(np.arctan2(d[1], d[0])),
+                                         confidence=float(conf[low])))
+        return out
 
 
 # -- YOLO boxes ---------------------------------------------------------------------------------------
@@ -287,4 +506,4 @@ class YoloBoxCentre:
         return Detection(True, np.array([[0.5 * (x1 + x2) - 0.5, 0.5 * (y1 + y2) - 0.5]]), confidence=float(c))
 
 
-__all__ = ["LearnedKeypoint", "YoloBoxCentre"]
+__all__ = ["LearnedKeypoint", "LearnedAxis", "YoloBoxCentre"]

@@ -18,6 +18,21 @@ rewritten in place (loss, steps/s, ETA). The held-out evaluation runs the saved 
 Losses per stage (visible keypoints only for the first two): L1 of the soft-argmax point (px,
 divided by the heatmap stride), cross-entropy of the heatmap against a Gaussian of one cell, and
 binary cross-entropy of the presence logit against the visibility label.
+
+Windowed keypoints (the screw cell: `tool_tip,screw_head,screw_shank`, where `screw_head` and
+`screw_shank` are not keypoints of the data set but names of its per-screw instances, meta
+`instances`): the coarse stage is not trained on them; half of the fine crops are centred on a
+random screw's head plus an offset (half up to `window_radius_px`, half up to the re-centred
+jitter, always within `window_sep_frac` of the way to another head), and on every crop the
+windowed channels are labelled with the screw whose head is nearest the crop centre when that is
+within reach, "absent" when no head is within reach + `window_absent_px`, and not scored in
+between (see `uibvs_learned.model`). Held-out windows are centred on each screw head in the image
+plus a random offset over the whole trained reach; the `axes` of the data set (screw_axis:
+screw_shank -> screw_head) are scored as image-angle errors in degrees.
+
+    python -m uibvs_learned.data --scene screwcell --n 6000 --out runs/learned_screwcell/train.npz
+    python -m uibvs_learned.train --data runs/learned_screwcell/train.npz --test ... \\
+        --keypoints tool_tip,screw_head,screw_shank --out learned/weights/screwcell_keypoints.pt
 """
 from __future__ import annotations
 
@@ -41,6 +56,19 @@ from .model import (COARSE_DOWNSAMPLE, CROP_JITTER_PX, CROP_SIZE, WORK_SIZE, Key
                     count_parameters, crop_origins, cut_crops, downsample, load_weights, save_weights)
 
 
+LIMITS_SCREWCELL = (
+    "Trained on renders of the EXP-2 screw cell only (pybullet TinyRenderer, no lens distortion, the scene file of "
+    "the digest above, its three screws moved by up to 30 mm, tilted 0-25 deg, camera angle 30-150 deg); errors are "
+    "against ideal projections of the geometric points, in 320x240 work pixels (a 640x480 frame is area-resized "
+    "first, so its errors in its own pixels are about twice these). screw_head and screw_shank are read in a 96x96 "
+    "window around the rig's `near` position: the screw meant is the one whose head is nearest it, and `near` must "
+    "be within 28 work px of that head and nearer to it than 40 % of the way to any other head. The screw axis is "
+    "a 5-12 px line at 320x240, so its angle from two learned points carries their errors magnified (median 0.7 deg "
+    "as the rig renders, 1.7 deg randomised, tails of several degrees); the OpenCV screw_axis silhouette fit is "
+    "0.6-0.8 deg median at 320x240. Occlusion is learned only roughly: a head or shank point hidden behind the "
+    "screwdriver is usually still reported (false positives column, a few dozen cases), and a head mostly hidden by "
+    "the shaft, with another head near the window, can be mistaken for that one (one 30 px outlier in the nominal "
+    "set, `near` 12 px off).")
 LIMITS = ("Trained on renders of the EXP-1 dissector scene only (pybullet TinyRenderer, no lens distortion, "
           "the scene file of the digest above); errors are against ideal projections of the geometric points. "
           "Occlusion is learned only roughly: a blade middle behind the thin forceps shaft is usually still "
@@ -74,6 +102,10 @@ class TrainConfig:
     crop_border_px: float = 4.0         # a keypoint closer than this to the crop edge is not scored
     flip_prob: float = 0.5
     threads: int | None = None          # torch CPU threads; 0 = pick 1 or all cores by timing, repeatedly
+    fine_window_frac: float = 0.5       # windowed models: fine crops centred near an instance's anchor
+    window_radius_px: float = 28.0      # ... up to this far (work px), the reach `near` may be off by
+    window_sep_frac: float = 0.4        # ... and at most this fraction of the way to another instance
+    window_absent_px: float = 12.0      # no anchor within reach + this = "absent" for the windowed channels
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -120,26 +152,60 @@ def _stage_loss(pts, pres, logp, target, visible, score_mask, stride: int, cfg: 
 
 # -- batches --------------------------------------------------------------------------------------
 class Batches:
-    """Training batches for both stages from a data set at the model's work size."""
+    """Training batches for both stages from a data set at the model's work size.
+
+    Keypoints of `cfg.keypoints` that the data set has by name are global; names in the data set's
+    `instances` meta (screw_head -> screw1_head, screw2_head, ...) are windowed (module docstring)."""
 
     def __init__(self, ds: KeypointDataset, cfg: TrainConfig, rng: np.random.Generator):
         self.cfg, self.rng = cfg, rng
-        ds = ds.select(cfg.keypoints)
+        inst = dict(ds.meta.get("instances") or {})
+        self.windowed = tuple(k for k in cfg.keypoints if k not in ds.names and k in inst)
+        glob = [k for k in cfg.keypoints if k not in self.windowed]
+        missing = [k for k in glob if k not in ds.names]
+        if missing:
+            raise ValueError(f"keypoints {missing} not in the data set (it has {list(ds.names)}"
+                             + (f" and instances of {list(inst)})" if inst else ")"))
         H, W = ds.images.shape[1:3]
         if (W, H) != WORK_SIZE:
             raise ValueError(f"data set images are {W}x{H}; the model works at {WORK_SIZE[0]}x{WORK_SIZE[1]} "
                              "(render the data at that size)")
         self.images = ds.images
         self.small = downsample(ds.images)
-        self.kp = ds.keypoints.astype(np.float64)
-        self.vis = ds.visible.copy()
-        self.N, self.K = self.kp.shape[:2]
+        N, K = len(ds), len(cfg.keypoints)
+        self.N, self.K = N, K
+        self.kp = np.full((N, K, 2), np.nan)
+        self.vis = np.zeros((N, K), bool)
+        for k, name in enumerate(cfg.keypoints):
+            if name in glob:
+                j = ds.names.index(name)
+                self.kp[:, k] = ds.keypoints[:, j]
+                self.vis[:, k] = ds.visible[:, j]
+        self.glob_idx = np.array([cfg.keypoints.index(k) for k in glob], np.int64)
+        self.win_idx = np.array([cfg.keypoints.index(k) for k in self.windowed], np.int64)
         finite = np.isfinite(self.kp).all(-1)
         inside = finite & (self.kp[..., 0] >= 0) & (self.kp[..., 0] <= W - 1) & (self.kp[..., 1] >= 0) \
             & (self.kp[..., 1] <= H - 1)
-        self.pos = np.argwhere(self.vis)                 # (n, 2): image, keypoint
-        self.hidden = np.argwhere(inside & ~self.vis)
-        if not len(self.pos):
+        self.pos = np.argwhere(self.vis)                 # (n, 2): image, keypoint (global keypoints only)
+        self.hidden = np.argwhere(inside & ~self.vis & np.isin(np.arange(K), self.glob_idx)[None, :])
+        self.win_pos = np.zeros((0, 2), np.int64)
+        if self.windowed:
+            counts = {len(inst[k]) for k in self.windowed}
+            if len(counts) != 1:
+                raise ValueError(f"windowed keypoints {list(self.windowed)} have different numbers of instances")
+            cols = [[ds.names.index(n) for n in inst[k]] for k in self.windowed]       # (Kw, I)
+            self.inst_kp = np.stack([ds.keypoints[:, c] for c in cols], axis=2).astype(np.float64)  # (N, I, Kw, 2)
+            self.inst_vis = np.stack([ds.visible[:, c] for c in cols], axis=2)                       # (N, I, Kw)
+            A = self.inst_kp[:, :, 0]
+            D = np.linalg.norm(A[:, :, None] - A[:, None, :], axis=-1)
+            I = A.shape[1]
+            D[:, np.arange(I), np.arange(I)] = np.inf
+            D = np.where(np.isfinite(D), D, np.inf)
+            self.inst_reach = np.minimum(cfg.window_radius_px, cfg.window_sep_frac * D.min(axis=2))   # (N, I)
+            a_in = np.isfinite(A).all(-1) & (A[..., 0] >= 0) & (A[..., 0] <= W - 1) & (A[..., 1] >= 0) \
+                & (A[..., 1] <= H - 1) & (self.inst_reach >= 2.0)
+            self.win_pos = np.argwhere(a_in)
+        if not len(self.pos) and not len(self.win_pos):
             raise ValueError("the data set has no visible keypoint of " + ", ".join(cfg.keypoints))
 
     def coarse(self, n: int):
@@ -150,42 +216,84 @@ class Batches:
         img[flip] = img[flip, :, ::-1]
         kp[flip, :, 0] = (WORK_SIZE[0] - 1) - kp[flip, :, 0]
         vis = torch.from_numpy(self.vis[i])
-        return img, torch.from_numpy(kp).float(), vis, vis.clone().fill_(True)
+        score = torch.ones_like(vis)
+        score[:, torch.from_numpy(self.win_idx)] = False          # the coarse stage does not see windowed ones
+        return img, torch.from_numpy(kp).float(), vis, score
+
+    def window_labels(self, img_idx: np.ndarray, origins: np.ndarray):
+        """Windowed channels of crops at `origins`: the instance whose anchor is nearest the crop
+        centre, if within its reach: (kp in image px (n, Kw, 2), visible (n, Kw), scored (n,))."""
+        cfg = self.cfg
+        cc = origins + CROP_SIZE // 2                            # the crop's centre pixel
+        A = self.inst_kp[img_idx][:, :, 0]                        # (n, I, 2)
+        d = np.linalg.norm(A - cc[:, None, :], axis=-1)
+        d = np.where(np.isfinite(d), d, np.inf)
+        i_star = np.argmin(d, axis=1)
+        rows = np.arange(len(img_idx))
+        d_star = d[rows, i_star]
+        valid = d_star <= self.inst_reach[img_idx, i_star] + 1.0
+        absent = d_star > cfg.window_radius_px + cfg.window_absent_px
+        kp = np.where(valid[:, None, None], self.inst_kp[img_idx, i_star], np.nan)
+        vis = valid[:, None] & self.inst_vis[img_idx, i_star]
+        return kp, vis, valid | absent
 
     def fine(self, n: int):
         cfg, rng = self.cfg, self.rng
-        r = rng.random(n)
+        n_w = int(round(n * cfg.fine_window_frac)) if len(self.win_pos) else 0
+        if not len(self.pos):
+            n_w = n
+        rest = n - n_w
+        r = rng.random(rest)
         img_idx = np.empty(n, np.int64)
         centres = np.empty((n, 2))
-        n_c = int(np.sum(r < cfg.fine_centred_frac))
+        n_c = int(np.sum(r < cfg.fine_centred_frac)) if len(self.pos) else 0
         n_h = int(np.sum((r >= cfg.fine_centred_frac) & (r < cfg.fine_centred_frac + cfg.fine_hidden_frac)))
-        if not len(self.hidden):
+        if not len(self.hidden) or not len(self.pos):
             n_h = 0
-        n_r = n - n_c - n_h
-        j = self.pos[rng.integers(0, len(self.pos), n_c)]
-        img_idx[:n_c] = j[:, 0]
-        # half the crops as the first fine pass sees them (coarse error), half as the second (re-centred)
-        jitter = np.where(rng.random(n_c) < 0.5, cfg.crop_jitter_px, cfg.recentred_jitter_px)[:, None]
-        centres[:n_c] = self.kp[j[:, 0], j[:, 1]] + rng.uniform(-1, 1, (n_c, 2)) * jitter
+        n_r = rest - n_c - n_h
+        if n_c:
+            j = self.pos[rng.integers(0, len(self.pos), n_c)]
+            img_idx[:n_c] = j[:, 0]
+            # half the crops as the first fine pass sees them (coarse error), half as the second (re-centred)
+            jitter = np.where(rng.random(n_c) < 0.5, cfg.crop_jitter_px, cfg.recentred_jitter_px)[:, None]
+            centres[:n_c] = self.kp[j[:, 0], j[:, 1]] + rng.uniform(-1, 1, (n_c, 2)) * jitter
         if n_h:
             j = self.hidden[rng.integers(0, len(self.hidden), n_h)]
             img_idx[n_c:n_c + n_h] = j[:, 0]
             centres[n_c:n_c + n_h] = self.kp[j[:, 0], j[:, 1]] + rng.uniform(-1, 1, (n_h, 2)) * cfg.crop_jitter_px
-        img_idx[n_c + n_h:] = rng.integers(0, self.N, n_r)
-        centres[n_c + n_h:] = rng.uniform([0, 0], [WORK_SIZE[0] - 1, WORK_SIZE[1] - 1], (n_r, 2))
+        s = n_c + n_h
+        img_idx[s:s + n_r] = rng.integers(0, self.N, n_r)
+        centres[s:s + n_r] = rng.uniform([0, 0], [WORK_SIZE[0] - 1, WORK_SIZE[1] - 1], (n_r, 2))
+        if n_w:
+            j = self.win_pos[rng.integers(0, len(self.win_pos), n_w)]
+            reach = self.inst_reach[j[:, 0], j[:, 1]]
+            # half as `near` leaves them (up to the reach), half as the re-centred passes see them
+            radius = np.where(rng.random(n_w) < 0.5, reach, np.minimum(reach, cfg.recentred_jitter_px))
+            rho = radius * np.sqrt(rng.random(n_w))
+            phi = rng.uniform(0, 2 * np.pi, n_w)
+            img_idx[n - n_w:] = j[:, 0]
+            centres[n - n_w:] = self.inst_kp[j[:, 0], j[:, 1], 0] + np.column_stack([rho * np.cos(phi),
+                                                                                   rho * np.sin(phi)])
         origins = crop_origins(centres)
+        kp_img = self.kp[img_idx].copy()
+        vis = self.vis[img_idx].copy()
+        win_score = np.ones((n, self.K), bool)
+        if len(self.win_idx):
+            wkp, wvis, wscore = self.window_labels(img_idx, origins)
+            kp_img[:, self.win_idx] = wkp
+            vis[:, self.win_idx] = wvis
+            win_score[:, self.win_idx] = wscore[:, None]
         flip = rng.random(n) < cfg.flip_prob
         crops = cut_crops(self.images, img_idx, origins, flip=flip)
-        kp = self.kp[img_idx] - origins[:, None, :]
+        kp = kp_img - origins[:, None, :]
         kp[flip, :, 0] = (CROP_SIZE - 1) - kp[flip, :, 0]
-        vis = self.vis[img_idx]
         finite = np.isfinite(kp).all(-1)
         kpn = np.nan_to_num(kp, nan=-1e3)
         b = cfg.crop_border_px
         in_crop = finite & (kpn >= -0.5).all(-1) & (kpn <= CROP_SIZE - 0.5).all(-1)
         inner = finite & (kpn >= b).all(-1) & (kpn <= CROP_SIZE - 1 - b).all(-1)
         pos = vis & inner
-        score = ~(vis & in_crop & ~inner)                # the border band is not scored either way
+        score = ~(vis & in_crop & ~inner) & win_score      # the border band is not scored either way
         return crops, torch.from_numpy(kp).float(), torch.from_numpy(pos), torch.from_numpy(score)
 
 
@@ -316,8 +424,10 @@ def train(ds: KeypointDataset, cfg: TrainConfig, checkpoint: Path | None = None,
         torch.set_num_threads(int(cfg.threads))
     torch.manual_seed(cfg.seed)
     rng = np.random.default_rng([cfg.seed, 0x7EA1])
-    model = KeypointModel(model_config or ModelConfig(tuple(cfg.keypoints)))
     batches = Batches(ds, cfg, rng)
+    model = KeypointModel(model_config or ModelConfig(tuple(cfg.keypoints), windowed=batches.windowed,
+                                                      window_radius_px=cfg.window_radius_px,
+                                                      window_sep_frac=cfg.window_sep_frac))
     start = {"coarse": 0, "fine": 0}
     opt_state, history = {"coarse": None, "fine": None}, []
     if resume and checkpoint is not None and checkpoint.is_file():
@@ -350,41 +460,127 @@ def _stats(e: np.ndarray) -> dict:
             "max_px": round(float(np.max(e)), 3)}
 
 
+def _keypoint_stats(err, vis, found, cerr=None) -> dict:
+    return {
+        "visible": int(vis.sum()),
+        "found_rate": round(float(np.mean(found[vis])), 4) if vis.any() else None,
+        "found": _stats(err[vis & found]),
+        "all_visible": _stats(err[vis]),
+        "coarse_all_visible": _stats(cerr[vis]) if cerr is not None else {"n": 0},
+        "false_positive_rate": round(float(np.mean(found[~vis])), 4) if (~vis).any() else None,
+        "false_positives": int(np.sum(found[~vis])),
+        "hidden": int((~vis).sum()),
+    }
+
+
+def _angle_stats(e: np.ndarray) -> dict:
+    if not len(e):
+        return {"n": 0}
+    return {"n": int(len(e)), "median_deg": round(float(np.median(e)), 3),
+            "p95_deg": round(float(np.percentile(e, 95)), 3), "max_deg": round(float(np.max(e)), 3)}
+
+
+def _angle(p_from: np.ndarray, p_to: np.ndarray) -> np.ndarray:
+    d = p_to - p_from
+    return np.degrees(np.arctan2(d[..., 1], d[..., 0]))
+
+
+def _axis_figures(pts, truth, vis, found, names, axes: dict) -> dict:
+    """Image-angle errors (deg) of the axes (name -> (from, to)) whose ends are both among `names`."""
+    out = {}
+    for ax, (a, b) in axes.items():
+        if a not in names or b not in names:
+            continue
+        ia, ib = names.index(a), names.index(b)
+        err = np.abs((_angle(pts[:, ia], pts[:, ib]) - _angle(truth[:, ia], truth[:, ib]) + 180.0) % 360.0 - 180.0)
+        both = vis[:, ia] & vis[:, ib]
+        fnd = found[:, ia] & found[:, ib]
+        length = np.linalg.norm(truth[:, ib] - truth[:, ia], axis=-1)
+        out[ax] = {"from": a, "to": b, "both_visible": int(both.sum()),
+                   "found_rate": round(float(np.mean(fnd[both])), 4) if both.any() else None,
+                   "found": _angle_stats(err[both & fnd]), "all_visible": _angle_stats(err[both]),
+                   "axis_length_px": _stats(length[both])}
+    return out
+
+
+def window_set(model: KeypointModel, ds: KeypointDataset, seed: int = 0):
+    """Held-out windows: one per (image, instance) whose anchor projects into the image, centred on
+    the anchor plus a random offset anywhere in the trained reach (uniform over the disc).
+    Returns (image index, centres, truth (Nw, Kw, 2), visible (Nw, Kw))."""
+    inst = dict(ds.meta.get("instances") or {})
+    win = model.config.windowed
+    missing = [k for k in win if k not in inst]
+    if missing:
+        raise ValueError(f"the data set has no instances of {missing} (scene {ds.meta.get('scene')!r})")
+    cols = [[ds.names.index(n) for n in inst[k]] for k in win]
+    T = np.stack([ds.keypoints[:, c] for c in cols], axis=2).astype(np.float64)      # (N, I, Kw, 2)
+    V = np.stack([ds.visible[:, c] for c in cols], axis=2)                           # (N, I, Kw)
+    A = T[:, :, 0]
+    N, I = A.shape[:2]
+    D = np.linalg.norm(A[:, :, None] - A[:, None, :], axis=-1)
+    D[:, np.arange(I), np.arange(I)] = np.inf
+    D = np.where(np.isfinite(D), D, np.inf)
+    reach = np.minimum(model.config.window_radius_px, model.config.window_sep_frac * D.min(axis=2))
+    H, W = ds.images.shape[1:3]
+    ok = np.isfinite(A).all(-1) & (A[..., 0] >= 0) & (A[..., 0] <= W - 1) & (A[..., 1] >= 0) & (A[..., 1] <= H - 1)
+    j = np.argwhere(ok)
+    rng = np.random.default_rng([seed, 0x3E1D])
+    rho = reach[j[:, 0], j[:, 1]] * np.sqrt(rng.random(len(j)))
+    phi = rng.uniform(0, 2 * np.pi, len(j))
+    centres = A[j[:, 0], j[:, 1]] + np.column_stack([rho * np.cos(phi), rho * np.sin(phi)])
+    return j[:, 0], centres, T[j[:, 0], j[:, 1]], V[j[:, 0], j[:, 1]]
+
+
 def evaluate(model: KeypointModel, ds: KeypointDataset, threshold: float = 0.5, batch: int = 32,
              timing_frames: int = 40) -> dict:
-    """Held-out figures per keypoint, and inference time per frame and per frame pair (ms)."""
-    ds = ds.select(model.keypoints)
-    pts, conf, cpts = [], [], []
-    for s in range(0, len(ds), batch):
-        r = model.detect(list(ds.images[s:s + batch]))
-        pts.append(r.points)
-        conf.append(r.confidence)
-        cpts.append(r.coarse_points)
-    pts, conf, cpts = np.concatenate(pts), np.concatenate(conf), np.concatenate(cpts)
+    """Held-out figures per keypoint (windowed ones over the `window_set` windows), image-axis
+    angle errors, and inference time per frame and per frame pair (ms)."""
+    glob = model.config.global_keypoints
     out = {"images": len(ds), "threshold": threshold, "keypoints": {},
            "data": {k: ds.meta.get(k) for k in ("recipe_name", "seed", "scene_file_sha256")}}
-    for k, name in enumerate(model.keypoints):
-        vis = ds.visible[:, k]
-        err = np.linalg.norm(pts[:, k] - ds.keypoints[:, k], axis=-1)
-        cerr = np.linalg.norm(cpts[:, k] - ds.keypoints[:, k], axis=-1)
-        found = conf[:, k] >= threshold
-        out["keypoints"][name] = {
-            "visible": int(vis.sum()),
-            "found_rate": round(float(np.mean(found[vis])), 4) if vis.any() else None,
-            "found": _stats(err[vis & found]),
-            "all_visible": _stats(err[vis]),
-            "coarse_all_visible": _stats(cerr[vis]),
-            "false_positive_rate": round(float(np.mean(found[~vis])), 4) if (~vis).any() else None,
-            "false_positives": int(np.sum(found[~vis])),
-            "hidden": int((~vis).sum()),
-        }
+    gds = ds.select(glob) if glob else None
+    gi = [model.keypoints.index(k) for k in glob]
+    if glob:
+        pts, conf, cpts = [], [], []
+        for s in range(0, len(ds), batch):
+            r = model.detect(list(ds.images[s:s + batch]))
+            pts.append(r.points[:, gi])
+            conf.append(r.confidence[:, gi])
+            cpts.append(r.coarse_points[:, gi])
+        pts, conf, cpts = np.concatenate(pts), np.concatenate(conf), np.concatenate(cpts)
+        for k, name in enumerate(glob):
+            err = np.linalg.norm(pts[:, k] - gds.keypoints[:, k], axis=-1)
+            cerr = np.linalg.norm(cpts[:, k] - gds.keypoints[:, k], axis=-1)
+            out["keypoints"][name] = _keypoint_stats(err, gds.visible[:, k], conf[:, k] >= threshold, cerr)
+        axes = _axis_figures(pts, gds.keypoints, gds.visible, conf >= threshold, list(glob), ds.meta.get("axes") or {})
+    else:
+        axes = {}
+    if model.config.windowed:
+        idx, centres, truth, vis = window_set(model, ds)
+        wp, wc = np.full(truth.shape, np.nan), np.zeros(vis.shape)
+        for s in range(0, len(ds), batch):
+            sel = np.flatnonzero((idx >= s) & (idx < s + batch))
+            if not len(sel):
+                continue
+            r = model.detect_windows(list(ds.images[s:s + batch]), idx[sel] - s, centres[sel])
+            wp[sel], wc[sel] = r.points, r.confidence
+        found = wc >= threshold
+        for k, name in enumerate(model.config.windowed):
+            err = np.linalg.norm(wp[:, k] - truth[:, k], axis=-1)
+            out["keypoints"][name] = _keypoint_stats(err, vis[:, k], found[:, k])
+        out["windows"] = {"n": int(len(idx)), "offset": f"uniform over a disc of radius min({model.config.window_radius_px:g} px, "
+                          f"{model.config.window_sep_frac:g} x distance to the nearest other anchor)"}
+        axes.update(_axis_figures(wp, truth, vis, found, list(model.config.windowed), ds.meta.get("axes") or {}))
+    if axes:
+        out["axes"] = axes
     out["inference_ms"] = inference_times(model, ds.images, timing_frames)
     return out
 
 
 def inference_times(model: KeypointModel, images: np.ndarray, frames: int = 40, threads: int | None = 1) -> dict:
     """Mean wall time (ms) of `detect` for one frame and for a pair (both cameras in one batch),
-    with `threads` torch threads (the plugin's default, 1)."""
+    with `threads` torch threads (the plugin's default, 1); for a windowed model also of
+    `detect_windows` with 3 windows per frame on a pair (three screws in both views)."""
     saved = torch.get_num_threads()
     if threads:
         torch.set_num_threads(threads)
@@ -406,9 +602,20 @@ def _inference_times(model: KeypointModel, images: np.ndarray, frames: int) -> d
     for i in range(n):
         model.detect([images[i], images[i + 1]])
     pair = (time.perf_counter() - t0) / max(n, 1)
-    return {"frame": round(1e3 * single, 2), "pair": round(1e3 * pair, 2), "threads": torch.get_num_threads(),
-            "frames_timed": n,
-            "machine_load_1min": round(os.getloadavg()[0], 2) if hasattr(os, "getloadavg") else None}
+    out = {"frame": round(1e3 * single, 2), "pair": round(1e3 * pair, 2)}
+    if model.config.windowed:
+        H, W = images.shape[1:3]
+        c = np.array([[0.4 * W, 0.5 * H], [0.55 * W, 0.6 * H], [0.45 * W, 0.75 * H]] * 2)
+        ii = np.repeat([0, 1], 3)
+        model.detect_windows([images[0], images[1 % len(images)]], ii, c)
+        t0 = time.perf_counter()
+        for i in range(n):
+            model.detect_windows([images[i], images[i + 1]], ii, c)
+        out["windows_pair"] = round(1e3 * (time.perf_counter() - t0) / max(n, 1), 2)
+        out["windows_per_frame"] = 3
+    out.update({"threads": torch.get_num_threads(), "frames_timed": n,
+                "machine_load_1min": round(os.getloadavg()[0], 2) if hasattr(os, "getloadavg") else None})
+    return out
 
 
 def print_evaluation(name: str, ev: dict, stream=sys.stdout) -> None:
@@ -423,18 +630,38 @@ def print_evaluation(name: str, ev: dict, stream=sys.stdout) -> None:
         am = f"{a['median_px']:.3f}/{a['p95_px']:.3f}" if a["n"] else "—"
         cm = f"{c['median_px']:.2f}/{c['p95_px']:.2f}" if c["n"] else "—"
         print(f"  {k:14} {r['visible']:7d} {fr:>6} {fm}  {am:>16}  {cm:>14}  {fp:>10}", file=stream)
+    for ax, r in (ev.get("axes") or {}).items():
+        f, a = r["found"], r["all_visible"]
+        fm = f"median {f['median_deg']:.2f}°, p95 {f['p95_deg']:.2f}°, max {f['max_deg']:.1f}°" if f["n"] else "—"
+        am = f"{a['median_deg']:.2f}°/{a['p95_deg']:.2f}°" if a["n"] else "—"
+        fr = f"{100 * r['found_rate']:.1f}%" if r["found_rate"] is not None else "—"
+        print(f"  {ax} ({r['from']} -> {r['to']}, {r['both_visible']} with both visible, found {fr}): angle error "
+              f"{fm}; all visible median/p95 {am}", file=stream)
     t = ev["inference_ms"]
-    print(f"  inference: {t['frame']:.1f} ms/frame, {t['pair']:.1f} ms/pair ({t['threads']} threads)", file=stream)
+    extra = (f"; windows: {t['windows_pair']:.1f} ms per pair with {t['windows_per_frame']} windows per frame"
+             if "windows_pair" in t else "")
+    print(f"  inference: {t['frame']:.1f} ms/frame, {t['pair']:.1f} ms/pair ({t['threads']} threads){extra}",
+          file=stream)
 
 
 # -- model card -------------------------------------------------------------------------------------
 def model_card(model: KeypointModel, cfg: TrainConfig, report: dict, data_meta: dict, evaluations: dict,
                weights: Path, data_path: str | None) -> dict:
-    return {
+    desc = ("Coarse-to-fine heatmap keypoint CNN (uibvs_learned.model): coarse net on the 160x120 "
+            "image, fine net on 96x96 full-resolution crops, soft-argmax sub-pixel points, presence "
+            "confidence per keypoint (min of both stages).")
+    win = list(model.config.windowed)
+    if win:
+        desc += (f" Windowed keypoints {', '.join(win)}: not found by the coarse stage but by the fine net in a crop "
+                 f"centred on a given position (`near`), for the instance whose {win[0]} is nearest it; "
+                 f"{model.config.window_passes} passes re-centred on the found {win[0]}, confidence the minimum over "
+                 "the passes.")
+    scene = data_meta.get("scene")
+    regen = (f"python -m uibvs_learned.data{'' if scene in (None, 'dissector') else f' --scene {scene}'} "
+             f"--n {data_meta.get('n')} --seed {data_meta.get('seed')} --recipe {data_meta.get('recipe_name')} --out FILE")
+    card = {
         "model": weights.stem,
-        "description": "Coarse-to-fine heatmap keypoint CNN (uibvs_learned.model): coarse net on the 160x120 "
-                       "image, fine net on 96x96 full-resolution crops, soft-argmax sub-pixel points, presence "
-                       "confidence per keypoint (min of both stages).",
+        "description": desc,
         "keypoints": list(model.keypoints),
         "scene": data_meta.get("scene"),
         "scene_file_sha256": data_meta.get("scene_file_sha256"),
@@ -451,12 +678,20 @@ def model_card(model: KeypointModel, cfg: TrainConfig, report: dict, data_meta: 
         "data": {"file": data_path, "images": data_meta.get("n"), "seed": data_meta.get("seed"),
                  "recipe": data_meta.get("recipe_name"), "scene_recipe": data_meta.get("scene_recipe"),
                  "appearance": data_meta.get("appearance"), "render_seconds": data_meta.get("render_seconds"),
-                 "regenerate": f"python -m uibvs_learned.data --n {data_meta.get('n')} --seed {data_meta.get('seed')} "
-                               f"--recipe {data_meta.get('recipe_name')} --out FILE"},
+                 "regenerate": regen},
         "held_out": evaluations,
         "targets": _targets(evaluations),
-        "limits": LIMITS,
+        "limits": _limits(scene),
     }
+    if win:
+        card["windowed"] = {"keypoints": win, "anchor": win[0], "radius_px": model.config.window_radius_px,
+                            "sep_frac": model.config.window_sep_frac, "passes": model.config.window_passes,
+                            "instances": data_meta.get("instances"), "axes": data_meta.get("axes")}
+    return card
+
+
+def _limits(scene: str | None) -> str:
+    return LIMITS_SCREWCELL if scene == "screwcell" else LIMITS
 
 
 def card_markdown(card: dict) -> str:
@@ -488,12 +723,37 @@ def card_markdown(card: dict) -> str:
             lines.append(f"| {tname} ({ev['images']} img, {d.get('recipe_name', '?')}, seed {d.get('seed', '?')}) | {k} | {r['visible']} | {fr} | "
                          f"{f.get('median_px', '—')} | {f.get('p95_px', '—')} | {f.get('max_px', '—')} | "
                          f"{a.get('median_px', '—')} / {a.get('p95_px', '—')} | {fp} |")
+    if any(ev.get("axes") for ev in card["held_out"].values()):
+        lines += ["", "## Image axes from two keypoints (angle error, degrees)", "",
+                  "Angle atan2(dv, du) from the first point to the second, against the same angle of the true "
+                  "projections; over windows with both points visible (\"found\": both found).", "",
+                  "| test set | axis | both visible | found | median | p95 | max | all visible median / p95 | "
+                  "true axis length px (median) |", "|---|---|---|---|---|---|---|---|---|"]
+        for tname, ev in card["held_out"].items():
+            for ax, r in (ev.get("axes") or {}).items():
+                f, a = r["found"], r["all_visible"]
+                fr = f"{100 * r['found_rate']:.1f} %" if r["found_rate"] is not None else "—"
+                lines.append(f"| {tname} | {ax} ({r['from']} → {r['to']}) | {r['both_visible']} | {fr} | "
+                             f"{f.get('median_deg', '—')} | {f.get('p95_deg', '—')} | {f.get('max_deg', '—')} | "
+                             f"{a.get('median_deg', '—')} / {a.get('p95_deg', '—')} | "
+                             f"{r['axis_length_px'].get('median_px', '—')} |")
+    if card.get("windowed"):
+        w = card["windowed"]
+        lines += ["", f"Windowed keypoints ({', '.join(w['keypoints'])}) are scored on one window per instance whose "
+                      f"{w['anchor']} is in the image, centred on it plus a random offset uniform over a disc of radius "
+                      f"min({w['radius_px']:g} px, {w['sep_frac']:g} × the distance to the nearest other "
+                      f"{w['anchor']}): the whole reach the model was trained for, where a rig's `near` is usually "
+                      "within a few px."]
     lines += ["", "## Inference time (CPU)", ""]
     for tname, ev in card["held_out"].items():
         t = ev["inference_ms"]
-        lines.append(f"- {tname}: {t['frame']} ms per frame, {t['pair']} ms per frame pair (batch of 2), "
+        extra = (f"; {t['windows_pair']} ms for {t['windows_per_frame']} windows in each frame of a pair"
+                 if "windows_pair" in t else "")
+        lines.append(f"- {tname}: {t['frame']} ms per frame, {t['pair']} ms per frame pair (batch of 2){extra}, "
                      f"{t['threads']} thread(s), machine load {t.get('machine_load_1min')}")
-    lines.append("- `python benchmarks/learned_inference.py` compares with the OpenCV detectors on the same frames")
+    if card.get("scene") in (None, "dissector"):
+        lines.append("- `python benchmarks/learned_inference.py` compares with the OpenCV detectors on the same frames")
+
     lines += ["", "## Limits", "", card["limits"], ""]
     return "\n".join(lines)
 
@@ -514,7 +774,7 @@ def update_card(weights: Path, evaluations: dict) -> tuple[Path, Path]:
     card = yaml.safe_load(y.read_text())
     card["held_out"] = evaluations
     card["targets"] = _targets(evaluations)
-    card["limits"] = LIMITS
+    card["limits"] = _limits(card.get("scene"))
     return write_card(card, weights)
 
 
