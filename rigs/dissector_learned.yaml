@@ -1,0 +1,19 @@
+rig: dissector_learned
+description: >
+  The rendered mosquito-dissector of rigs/dissector_rendered.yaml (same robot, cameras and detector
+  names) with the forceps tip and the blade centre found by the keypoint CNN of uibvs_learned
+  (learned/weights/dissector_keypoints.pt, trained on domain-randomised renders of this scene; see
+  its model card). The cone vertex (Hough flank lines) and the tip's shadow stay OpenCV, as the
+  model was not trained on them.
+frame_rate_hz: 30
+robot:
+  plugin: rendered_dissector
+  params: {image_size: [320, 240], speed_counts_s: 4000, noise_std: 0.0, blur_sigma: 0.0}
+cameras:
+  overhead: {plugin: rendered}
+  side: {plugin: rendered}
+detectors:
+  forceps_tip: {plugin: learned_keypoint, params: {weights: dissector_keypoints}}
+  tip_shadow: {plugin: taper_tip, params: {mode: shadow}}
+  cone_vertex: {plugin: cone_vertex}
+  blade_centre: {plugin: learned_keypoint, params: {weights: dissector_keypoints}}
