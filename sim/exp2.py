@@ -4,7 +4,7 @@ Table II), for the signed orientation feature, the paper's energy, or both.
 
     python -m uibvs_sim.exp2 [--runs 10] [--angles 30 60 90 120 150] [--rig RIG]
                              [--form signed|energy|both] [--image-size W H] [--out DIR] [--quick]
-                             [--set KEY=VALUE ...] [--replot]
+                             [--set KEY=VALUE ...] [--replot] [--append]
 
 Rig: `--rig`, by default the task's own (`rigs/screwcell_rendered.yaml`: rendered cell,
 image-processing detectors, 640×480, about 7 minutes a run on one core, nearly all of it
@@ -32,7 +32,8 @@ screw), `trajectory.png` (tip path projections of the first successful run, by p
 `approach.png` (the stand-off → head approach of each screw), `scatter.png` (final tip positions
 relative to each head, per angle) and one run folder per run under `runs/` (plus
 `final_state.yaml`: the world's ground truth after the run — screw depths, driven home or not).
-Table and results are rewritten after every run, so an interrupted study keeps its finished runs.
+Table and results are rewritten after every run, so an interrupted study keeps its finished runs;
+`--append` adds runs (other seeds, or more angles) to an existing OUT.
 `--quick` is a smoke run: 1 run at 90°.
 """
 from __future__ import annotations
@@ -426,14 +427,14 @@ def _plain(run: ScrewdrivingRun) -> dict:
 
 
 def write_outputs(runs: list[ScrewdrivingRun], angles, forms, out: Path, rig: Path, rig_why: str,
-                  settings: list[str] | None = None) -> str:
+                  settings: list[str] | None = None, task: Path = DEFAULT_TASK) -> str:
     """table.md, results.yaml and the plots; `settings` are the --set overrides the runs used."""
     table = table_markdown(runs, angles, forms)
     sets = "; with " + ", ".join(f"`{x}`" for x in settings) if settings else ""
-    header = (f"EXP-2 screwdriving, rig `{_rel(rig)}` ({rig_why}), task `{_rel(DEFAULT_TASK)}`{sets}.\n"
+    header = (f"EXP-2 screwdriving, rig `{_rel(rig)}` ({rig_why}), task `{_rel(task)}`{sets}.\n"
               "Error = stored aligned pose − ground truth (tip vs head in mm, tool axis vs screw axis in deg).\n\n")
     (out / "table.md").write_text(header + table)
-    doc = {"rig": _rel(rig), "rig_choice": rig_why, "settings": list(settings or []),
+    doc = {"rig": _rel(rig), "rig_choice": rig_why, "task": _rel(task), "settings": list(settings or []),
            "angles_deg": [float(a) for a in angles], "forms": list(forms), "runs": [_plain(r) for r in runs]}
     (out / "results.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
     if runs:
@@ -482,10 +483,13 @@ def main(argv: list[str] | None = None) -> int:
                     help="camera image size (default: the rig's)")
     ap.add_argument("--seed", type=int, default=0, help="seed of the first run; run i uses seed + i")
     ap.add_argument("--out", type=Path, default=Path("results/exp2"))
-    ap.add_argument("--quick", action="store_true", help="smoke run: 1 run at 90° (160×120 unless --image-size)")
+    ap.add_argument("--quick", action="store_true", help="smoke run: 1 run at 90°")
     ap.add_argument("--replot", action="store_true",
                     help="rewrite table.md, results.yaml and the plots from OUT/results.yaml and the run "
                          "folders, without running anything")
+    ap.add_argument("--append", action="store_true",
+                    help="add these runs to OUT/results.yaml (same rig, task settings and forms; "
+                         "use other seeds) instead of starting a new study")
     ap.add_argument("--set", action="append", default=[], metavar="[rig.]PATH=VALUE",
                     help="task parameter (e.g. tolerance_px=0.1) or rig value (rig.robot.params.noise_std=2)")
     args = ap.parse_args(argv)
@@ -505,7 +509,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.replot:
         runs, doc = load_results(args.out / "results.yaml")        # re-evaluated from the run folders
         print(write_outputs(runs, doc["angles_deg"], doc["forms"], args.out, Path(doc["rig"]), doc["rig_choice"],
-                            doc.get("settings")))
+                            doc.get("settings"), Path(doc.get("task", DEFAULT_TASK))))
         return 0
     rig, why = (args.rig, "given with --rig") if args.rig else (task_rig_file(args.task), "the task's rig")
     if rig is None:
@@ -515,6 +519,20 @@ def main(argv: list[str] | None = None) -> int:
           + (f" at {args.image_size[0]}x{args.image_size[1]}" if args.image_size else ""), file=sys.stderr)
     args.out.mkdir(parents=True, exist_ok=True)
     runs: list[ScrewdrivingRun] = []
+    angles = list(args.angles)
+    if args.append and (args.out / "results.yaml").is_file():
+        runs, doc = load_results(args.out / "results.yaml", reevaluate=False)
+        same = {"rig": (doc["rig"], _rel(rig)), "task": (doc.get("task", _rel(DEFAULT_TASK)), _rel(args.task)),
+                "settings": (doc.get("settings") or [], list(args.set)),
+                "forms": (doc["forms"], forms)}
+        differ = [f"{k}: {old!r} there, {new!r} now" for k, (old, new) in same.items() if old != new]
+        if differ:
+            ap.error(f"--append: {args.out / 'results.yaml'} is another study ({'; '.join(differ)})")
+        taken = {(r.angle_deg, r.seed, r.form) for r in runs}
+        clash = sorted(k for k in taken if k[0] in args.angles and args.seed <= k[1] < args.seed + args.runs)
+        if clash:
+            ap.error(f"--append: runs (angle, seed, form) {clash} are already there: choose another --seed")
+        angles = sorted(set(doc["angles_deg"]) | set(args.angles))
     for angle in args.angles:
         for i in range(args.runs):
             for form in forms:
@@ -526,7 +544,7 @@ def main(argv: list[str] | None = None) -> int:
                       f"{run.wall_s:.1f} s wall ({run.cpu_s:.1f} s CPU), {run.ticks} ticks, "
                       f"{run.driven}/3 driven; " + "; ".join(errs) + (f" — {run.reason}" if run.reason else ""),
                       file=sys.stderr)
-                write_outputs(runs, args.angles, forms, args.out, rig, why, args.set)   # after every run: nothing lost
+                write_outputs(runs, angles, forms, args.out, rig, why, args.set, args.task)   # after every run
     table = (args.out / "table.md").read_text()
     print(table)
     ok = sum(r.status == "succeeded" for r in runs)

@@ -199,6 +199,17 @@ def test_exp2_quick_run_writes_table_results_and_plots(tmp_path, capsys):
     (out / "table.md").unlink()
     assert exp2.main(["--replot", "--out", str(out)]) == 0
     assert (out / "table.md").read_text() == table
+    # --append adds runs with other seeds to the same study, refuses seeds it has and other studies
+    args = ["--quick", "--rig", str(PROJECTIVE_RIG), "--form", "signed", "--out", str(out), "--append"]
+    with pytest.raises(SystemExit):
+        exp2.main(args)                                            # seed 0 at 90° is there already
+    assert "already there" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        exp2.main(args + ["--seed", "1", "--set", "tolerance_px=0.5"])      # other task settings
+    assert "another study" in capsys.readouterr().err
+    assert exp2.main(args + ["--seed", "1"]) == 0
+    doc = yaml.safe_load((out / "results.yaml").read_text())
+    assert [r["seed"] for r in doc["runs"]] == [0, 1] and "| 90° | signed | 2/2 |" in (out / "table.md").read_text()
 
 
 def test_table_counts_failures_and_averages_only_aligned_screws():
