@@ -773,15 +773,6 @@ def _tilted(axis: np.ndarray, angle_deg: float, rng) -> np.ndarray:
     return rotation_about_axis(np.cos(phi) * e1 + np.sin(phi) * e2, np.deg2rad(angle_deg)) @ axis
 
 
-def _rotation_z_to(axis: np.ndarray) -> np.ndarray:
-    from uibvs_sim.camera import rotation_about_axis
-    c = float(np.clip(axis[2], -1.0, 1.0))
-    k = np.cross(_UP, axis)
-    if np.linalg.norm(k) < 1e-12:
-        return np.eye(3) if c > 0 else rotation_about_axis([1.0, 0.0, 0.0], np.pi)
-    return rotation_about_axis(k, np.arccos(c))
-
-
 class ScrewcellAdapter:
     """Randomised states of the rendered UR10 screw cell (`uibvs_sim.screwcell`, EXP-2).
 
@@ -1029,6 +1020,7 @@ class ScrewcellAdapter:
 
     # -- one state ----------------------------------------------------------------------------------
     def views(self, rng: np.random.Generator) -> list[RawView]:
+        from uibvs_sim.screwcell import rotation_z_to
         r = self.recipe
         scene = self.world.scene
         scene.light = self._light(rng)
@@ -1037,7 +1029,7 @@ class ScrewcellAdapter:
         for name, s in self.world.screw_states.items():
             depth = rng.uniform(0.0, drive) if rng.random() < r.screw_depth_prob else 0.0
             heads[name] = s.shank_mm + (s.exposed_mm - depth) * s.axis
-            rot = _rotation_z_to(s.axis)
+            rot = rotation_z_to(s.axis)
             scene.set_pose(f"{name}_head", heads[name], rot)
             scene.set_pose(f"{name}_shank", heads[name], rot)
         screw_solids = self._screw_solids(heads)

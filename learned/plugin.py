@@ -225,6 +225,28 @@ class _Window:
         return out
 
 
+class _ModelParams(BaseModel):
+    """Parameters every learned detector has: where the model runs and, for windowed keypoints
+    (screw_head, screw_shank of screwcell_keypoints), which screw is meant."""
+    model_config = ConfigDict(extra="forbid")
+
+    device: str = Field("cpu", description="torch device the model runs on (cpu; cuda:0 where available)")
+    threads: int | None = Field(1, ge=1, description="torch CPU threads (process-wide); the model is small, and "
+                                                     "two threads on a busy 2-core machine are several times "
+                                                     "slower than one; None = torch's default")
+    refine_passes: int | None = Field(None, ge=0, le=4, description="whole-image keypoints: fine-crop passes "
+                                                                    "after the coarse stage; None = the model's (2)")
+    near: dict[str, tuple[float, float]] = Field(
+        default_factory=dict, description="windowed keypoints only: per camera name, the approximate image "
+                                          "position of this screw's head as [fraction of the width, fraction of "
+                                          "the height]; the screw whose head is nearest to it is reported")
+    max_offset_frac: float | None = Field(None, gt=0.0, le=1.5, description="with `near`: the head found must be "
+                                          "within this fraction of the image diagonal of it; None = the reach the "
+                                          "model was trained for plus 25 % (~0.09)")
+    window_passes: int | None = Field(None, ge=1, le=6, description="windowed keypoints: crops re-centred on the "
+                                                                    "head found; None = the model's (3)")
+
+
 class _ModelDetector:
     """What the learned detectors share: one model per weight file, frames detected in batches."""
 
@@ -239,9 +261,7 @@ class _ModelDetector:
 class LearnedKeypoint(_ModelDetector):
     """Learned keypoint (coarse-to-fine heatmap CNN, torch): sub-pixel point with confidence; not found below the threshold."""
 
-    class Params(BaseModel):
-        model_config = ConfigDict(extra="forbid")
-
+    class Params(_ModelParams):
         weights: str = Field(DEFAULT_WEIGHTS, description="weight file: a path, or the name of a file shipped in "
                                                           "uibvs_learned/weights (default: the EXP-1 dissector model "
                                                           "with forceps_tip and blade_centre)")
@@ -249,22 +269,6 @@ class LearnedKeypoint(_ModelDetector):
                                                        "role's name (e.g. forceps_tip)")
         confidence_threshold: float = Field(0.5, ge=0.0, le=1.0, description="confidence (min of the coarse and "
                                             "fine stages' presence probability) below this = not found")
-        device: str = Field("cpu", description="torch device the model runs on (cpu; cuda:0 where available)")
-        refine_passes: int | None = Field(None, ge=0, le=4, description="fine-crop passes after the coarse stage; "
-                                                                        "None = the model's default (2)")
-        threads: int | None = Field(1, ge=1, description="torch CPU threads (process-wide); the model is small, and "
-                                                         "two threads on a busy 2-core machine are several times "
-                                                         "slower than one; None = torch's default")
-        near: dict[str, tuple[float, float]] = Field(
-            default_factory=dict, description="windowed keypoints only (screw_head, screw_shank of "
-                                              "screwcell_keypoints): per camera name, the approximate image position "
-                                              "of this screw's head as [fraction of the width, fraction of the "
-                                              "height]; the screw whose head is nearest to it is reported")
-        max_offset_frac: float | None = Field(None, gt=0.0, le=1.5, description="with `near`: the head found must be "
-                                              "within this fraction of the image diagonal of it; None = the reach the "
-                                              "model was trained for plus 25 % (~0.09)")
-        window_passes: int | None = Field(None, ge=1, le=6, description="windowed keypoints: crops re-centred on the "
-                                                                        "head found; None = the model's (3)")
 
     name = "learned_keypoint"
 
@@ -320,32 +324,17 @@ def _point_detection(name: str, keypoint: str, pts, conf, img, thr: float) -> De
 class LearnedAxis(_ModelDetector):
     """Learned image axis (keypoint CNN, torch): [from, to] points of two learned keypoints, angle from -> to (default the screw shank -> head)."""
 
-    class Params(BaseModel):
-        model_config = ConfigDict(extra="forbid")
-
+    class Params(_ModelParams):
         weights: str = Field(SCREWCELL_WEIGHTS, description="weight file: a path, or the name of a file shipped in "
                                                             "uibvs_learned/weights (default: the EXP-2 screw-cell "
                                                             "model)")
         from_keypoint: str = Field("screw_shank", description="keypoint of points[0] (the axis starts here)")
         to_keypoint: str = Field("screw_head", description="keypoint of points[1]; angle = atan2(dv, du) from "
                                                            "points[0] to points[1]")
-        near: dict[str, tuple[float, float]] = Field(
-            default_factory=dict, description="windowed keypoints: per camera name, the approximate image position of "
-                                              "this screw's head as [fraction of the width, fraction of the height]; "
-                                              "the screw whose head is nearest to it is reported")
-        max_offset_frac: float | None = Field(None, gt=0.0, le=1.5, description="with `near`: the head found must be "
-                                              "within this fraction of the image diagonal of it; None = the reach the "
-                                              "model was trained for plus 25 % (~0.09)")
         confidence_threshold: float = Field(0.5, ge=0.0, le=1.0, description="either keypoint's confidence below "
                                                                               "this = not found")
         min_length_px: float = Field(1.0, ge=0.0, description="points closer than this (px) = not found (no "
                                                               "direction)")
-        device: str = Field("cpu", description="torch device the model runs on (cpu; cuda:0 where available)")
-        refine_passes: int | None = Field(None, ge=0, le=4, description="whole-image keypoints: fine-crop passes; "
-                                                                        "None = the model's default (2)")
-        window_passes: int | None = Field(None, ge=1, le=6, description="windowed keypoints: crops re-centred on the "
-                                                                        "head found; None = the model's (3)")
-        threads: int | None = Field(1, ge=1, description="torch CPU threads (process-wide); None = torch's default")
 
     name = "learned_axis"
 

@@ -101,32 +101,12 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 from uibvs_bt.interfaces import Detection, Frame, RigContext
 
 from . import vision_screw_core as sc
+from .vision import HSV, _check_hsv_pair, _params
 
-HSV = tuple[int, int, int]
 BAND_HSV = ((100, 120, 40), (130, 255, 255))
 HEAD_HSV = ((10, 110, 40), (35, 255, 255))
 _TIP_CONFIDENCE_PX = 0.25
 _FIT_CONFIDENCE_PX = 0.5
-
-
-def _params(cls, params):
-    """Accept the factory's Params or a plain mapping (validated)."""
-    if isinstance(params, cls.Params):
-        return params
-    return cls.Params.model_validate({} if params is None else params)
-
-
-def _check_hsv(low_name: str, low: HSV, high_name: str, high: HSV) -> None:
-    for name, v in ((low_name, low), (high_name, high)):
-        if not 0 <= v[0] <= 179:
-            raise ValueError(f"{name}: hue {v[0]} outside 0–179 (OpenCV HSV)")
-        for ch, x in zip("SV", v[1:]):
-            if not 0 <= x <= 255:
-                raise ValueError(f"{name}: {ch} {x} outside 0–255")
-    for ch, lo, hi in zip("HSV", low, high):
-        if lo > hi:
-            raise ValueError(f"{low_name} must be ≤ {high_name} in every channel, but {ch}: {low_name}={lo} > "
-                             f"{high_name}={hi} (hue ranges that wrap past 179 are not supported)")
 
 
 def _frame_rgb(frame: Frame, name: str) -> np.ndarray | str:
@@ -209,7 +189,7 @@ class _ToolParams(BaseModel):
 
     @model_validator(mode="after")
     def _check(self):
-        _check_hsv("band_hsv_low", self.band_hsv_low, "band_hsv_high", self.band_hsv_high)
+        _check_hsv_pair("band_hsv_low", self.band_hsv_low, "band_hsv_high", self.band_hsv_high)
         lo, hi = self.band_from_tip_mm
         if not 0 < lo < hi:
             raise ValueError(f"band_from_tip_mm: expected 0 < low < high, got {list(self.band_from_tip_mm)}")
@@ -325,8 +305,8 @@ class _ScrewParams(BaseModel):
 
     @model_validator(mode="after")
     def _check(self):
-        _check_hsv("head_hsv_low", self.head_hsv_low, "head_hsv_high", self.head_hsv_high)
-        _check_hsv("band_hsv_low", self.band_hsv_low, "band_hsv_high", self.band_hsv_high)
+        _check_hsv_pair("head_hsv_low", self.head_hsv_low, "head_hsv_high", self.head_hsv_high)
+        _check_hsv_pair("band_hsv_low", self.band_hsv_low, "band_hsv_high", self.band_hsv_high)
         if not self.near and self.index is None:
             raise ValueError("say which screw: give `near` (per camera, e.g. {overhead: [0.5, 0.76], side: "
                              "[0.63, 0.62]}) and/or `index` with `order`")

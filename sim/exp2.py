@@ -32,7 +32,8 @@ screw), `trajectory.png` (tip path projections of the first successful run, by p
 `approach.png` (the stand-off → head approach of each screw), `scatter.png` (final tip positions
 relative to each head, per angle) and one run folder per run under `runs/` (plus
 `final_state.yaml`: the world's ground truth after the run — screw depths, driven home or not).
-Table and results are rewritten after every run, so an interrupted study keeps its finished runs;
+Table and results are rewritten after every run (the plots at the end), so an interrupted study keeps
+its finished runs (`--replot` draws their plots);
 `--append` adds runs (other seeds, or more angles) to an existing OUT.
 `--quick` is a smoke run: 1 run at 90°.
 """
@@ -335,22 +336,38 @@ def _phase(leaf: str) -> str | None:
     return next((p for p in PHASES if leaf.startswith(p + " ")), None)
 
 
-def trajectory_plots(run_dir: Path, out: Path) -> list[Path]:
-    """Tip path of one run on the XY/YZ/XZ planes coloured by phase (trajectory.png), and the
-    stand-off → head approach of each screw relative to its head (approach.png)."""
+def _planes_figure(path: Path, title: str, label: str, draw, markerscale: float = 1.0) -> Path:
+    """One figure of the XY, YZ and XZ planes: `draw(ax, a, b)` fills each, `label` names the
+    axes ("{} [mm]" gets x, y or z)."""
     import matplotlib
     matplotlib.use("Agg")
     from matplotlib.figure import Figure
+    fig = Figure(figsize=(12, 4), dpi=100)
+    for k, (a, b) in enumerate(((0, 1), (1, 2), (0, 2))):
+        ax = fig.add_subplot(1, 3, k + 1)
+        draw(ax, a, b)
+        ax.set_xlabel(label.format("xyz"[a]))
+        ax.set_ylabel(label.format("xyz"[b]))
+        ax.grid(True, alpha=0.3)
+        ax.set_aspect("equal", adjustable="datalim")
+    fig.axes[0].legend(fontsize=7, markerscale=markerscale)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path)
+    return path
+
+
+def trajectory_plots(run_dir: Path, out: Path) -> list[Path]:
+    """Tip path of one run on the XY/YZ/XZ planes coloured by phase (trajectory.png), and the
+    stand-off → head approach of each screw relative to its head (approach.png)."""
     data = load_run(run_dir)
     leaves = list(data.ticks["leaf"])
     p = np.column_stack([data.ticks[c] for c in ("x_mm", "y_mm", "z_mm")])
     truth = (data.ground_truth or {}).get("screws", {})
-    planes = ((0, 1), (1, 2), (0, 2))
     colours = dict(zip(PHASES, ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:gray")))
     phases = np.array([_phase(x) or "" for x in leaves])
-    fig = Figure(figsize=(12, 4), dpi=100)
-    for k, (a, b) in enumerate(planes):
-        ax = fig.add_subplot(1, 3, k + 1)
+
+    def path(ax, a, b):
         ax.plot(p[:, a], p[:, b], lw=0.6, color="lightgray", zorder=1)
         for ph in PHASES:
             sel = phases == ph
@@ -360,64 +377,36 @@ def trajectory_plots(run_dir: Path, out: Path) -> list[Path]:
             h = t.get("start_head_mm", t["head_mm"])
             ax.scatter([h[a]], [h[b]], marker="x", s=50, color="black", zorder=3)
             ax.annotate(name, (h[a], h[b]), fontsize=7, xytext=(3, 3), textcoords="offset points")
-        ax.set_xlabel(f"{'xyz'[a]} [mm]")
-        ax.set_ylabel(f"{'xyz'[b]} [mm]")
-        ax.grid(True, alpha=0.3)
-        ax.set_aspect("equal", adjustable="datalim")
-    fig.axes[0].legend(fontsize=7, markerscale=4)
-    fig.suptitle("EXP-2 tool tip path (one run, three screws)")
-    fig.tight_layout()
-    p1 = out / "trajectory.png"
-    fig.savefig(p1)
 
-    fig = Figure(figsize=(12, 4), dpi=100)
-    for k, (a, b) in enumerate(planes):
-        ax = fig.add_subplot(1, 3, k + 1)
+    def approach(ax, a, b):
         for name, t in truth.items():
             sel = np.array([leaf == f"approach {name}" for leaf in leaves])
             if not sel.any():
                 continue
-            h = np.array(t.get("start_head_mm", t["head_mm"]))
-            q = p[sel] - h
+            q = p[sel] - np.array(t.get("start_head_mm", t["head_mm"]))
             ax.plot(q[:, a], q[:, b], lw=1, marker=".", ms=3, label=name)
         ax.scatter([0], [0], marker="+", s=120, color="black", label="screw head")
-        ax.set_xlabel(f"{'xyz'[a]} − head [mm]")
-        ax.set_ylabel(f"{'xyz'[b]} − head [mm]")
-        ax.grid(True, alpha=0.3)
-        ax.set_aspect("equal", adjustable="datalim")
-    fig.axes[0].legend(fontsize=7)
-    fig.suptitle("EXP-2 approach along the screw axis: stand-off → head (position servo)")
-    fig.tight_layout()
-    p2 = out / "approach.png"
-    fig.savefig(p2)
-    return [p1, p2]
+
+    return [_planes_figure(out / "trajectory.png", "EXP-2 tool tip path (one run, three screws)", "{} [mm]",
+                           path, markerscale=4),
+            _planes_figure(out / "approach.png", "EXP-2 approach along the screw axis: stand-off → head "
+                           "(position servo)", "{} − head [mm]", approach)]
 
 
 def scatter_plot(runs: list[ScrewdrivingRun], out: Path) -> Path:
     """Final tip positions relative to each screw head, per camera angle, on the XY/YZ/XZ planes."""
-    import matplotlib
-    matplotlib.use("Agg")
-    from matplotlib.figure import Figure
-    fig = Figure(figsize=(12, 4), dpi=100)
     angles = sorted({r.angle_deg for r in runs})
-    for k, (a, b) in enumerate(((0, 1), (1, 2), (0, 2))):
-        ax = fig.add_subplot(1, 3, k + 1)
+
+    def errors(ax, a, b):
         for ang in angles:
             e = np.array([s.error_xyz_mm for r in runs if r.angle_deg == ang for s in r.screws.values()
                           if s.aligned])
             if e.size:
                 ax.scatter(e[:, a], e[:, b], s=12, label=f"{ang:g}°")
         ax.scatter([0], [0], marker="+", s=120, color="black", label="head")
-        ax.set_xlabel(f"{'xyz'[a]} error [mm]")
-        ax.set_ylabel(f"{'xyz'[b]} error [mm]")
-        ax.grid(True, alpha=0.3)
-        ax.set_aspect("equal", adjustable="datalim")
-    fig.axes[0].legend(fontsize=7)
-    fig.suptitle("EXP-2 aligned tip positions relative to the screw heads (all screws, per camera angle)")
-    fig.tight_layout()
-    path = out / "scatter.png"
-    fig.savefig(path)
-    return path
+
+    return _planes_figure(out / "scatter.png", "EXP-2 aligned tip positions relative to the screw heads (all "
+                          "screws, per camera angle)", "{} error [mm]", errors)
 
 
 def _plain(run: ScrewdrivingRun) -> dict:
@@ -427,8 +416,8 @@ def _plain(run: ScrewdrivingRun) -> dict:
 
 
 def write_outputs(runs: list[ScrewdrivingRun], angles, forms, out: Path, rig: Path, rig_why: str,
-                  settings: list[str] | None = None, task: Path = DEFAULT_TASK) -> str:
-    """table.md, results.yaml and the plots; `settings` are the --set overrides the runs used."""
+                  settings: list[str] | None = None, task: Path = DEFAULT_TASK, plots: bool = True) -> str:
+    """table.md, results.yaml and (with `plots`) the plots; `settings` are the --set overrides the runs used."""
     table = table_markdown(runs, angles, forms)
     sets = "; with " + ", ".join(f"`{x}`" for x in settings) if settings else ""
     header = (f"EXP-2 screwdriving, rig `{_rel(rig)}` ({rig_why}), task `{_rel(task)}`{sets}.\n"
@@ -437,6 +426,8 @@ def write_outputs(runs: list[ScrewdrivingRun], angles, forms, out: Path, rig: Pa
     doc = {"rig": _rel(rig), "rig_choice": rig_why, "task": _rel(task), "settings": list(settings or []),
            "angles_deg": [float(a) for a in angles], "forms": list(forms), "runs": [_plain(r) for r in runs]}
     (out / "results.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
+    if not plots:
+        return table
     if runs:
         scatter_plot(runs, out)
     first_ok = next((r for r in runs if r.status == "succeeded"), None)
@@ -544,7 +535,8 @@ def main(argv: list[str] | None = None) -> int:
                       f"{run.wall_s:.1f} s wall ({run.cpu_s:.1f} s CPU), {run.ticks} ticks, "
                       f"{run.driven}/3 driven; " + "; ".join(errs) + (f" — {run.reason}" if run.reason else ""),
                       file=sys.stderr)
-                write_outputs(runs, angles, forms, args.out, rig, why, args.set, args.task)   # after every run
+                write_outputs(runs, angles, forms, args.out, rig, why, args.set, args.task, plots=False)
+    write_outputs(runs, angles, forms, args.out, rig, why, args.set, args.task)
     table = (args.out / "table.md").read_text()
     print(table)
     ok = sum(r.status == "succeeded" for r in runs)

@@ -548,7 +548,7 @@ def _screw_states(spec: ScrewcellScene) -> dict[str, ScrewState]:
             for n, s in spec.screws.items()}
 
 
-def _rotation_z_to(axis: np.ndarray) -> np.ndarray:
+def rotation_z_to(axis: np.ndarray) -> np.ndarray:
     """Rotation taking body z to `axis` (the shortest one)."""
     c = float(np.clip(axis[2], -1.0, 1.0))
     k = np.cross(_UP, axis)
@@ -609,7 +609,7 @@ class RenderedScrewcellWorld(ScrewDrivingWorld):
             shank_len = s.exposed_mm - h + m.drive_depth_mm + 5.0   # always reaches into the platform
             shank_mesh = lathe([(0.0, -h - shank_len, 0.0, -1.0), (r, -h - shank_len, 0.0, -1.0),
                                 (r, -h - shank_len, 1.0, 0.0), (r, -h, 1.0, 0.0)], segments=24)
-            rot = _rotation_z_to(s.axis)
+            rot = rotation_z_to(s.axis)
             self.scene.add_mesh(f"{name}_head", head_mesh, sh.head_rgb, s.head_mm, rot)
             self.scene.add_mesh(f"{name}_shank", shank_mesh, sh.shank_rgb, s.head_mm, rot)
 
@@ -646,7 +646,7 @@ class RenderedScrewcellWorld(ScrewDrivingWorld):
             joints[BIT_JOINT] = np.deg2rad(self._bit_angle)
         self.scene.set_joints("ur10", joints)
         for name, s in self.screw_states.items():
-            rot = _rotation_z_to(s.axis)
+            rot = rotation_z_to(s.axis)
             self.scene.set_pose(f"{name}_head", s.head_mm, rot)
             self.scene.set_pose(f"{name}_shank", s.head_mm, rot)
 
