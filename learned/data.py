@@ -416,6 +416,9 @@ class DissectorRecipe:
     tip_pixel_margin: float = 0.1         # tip pixel drawn up to this fraction beyond the image
     tool_absent_prob: float = 0.06        # the tool above every view
     tip_in_all_views_prob: float = 0.5    # else the tip need only be near one camera's image
+    tip_at_goal_prob: float = 0.3         # tip near the cone vertex or on the blade centre, where the
+                                          # task servoes it (tip and blade touch, which nowhere else happens)
+    tip_at_goal_mm: tuple[float, float, float] = (0.6, 0.6, 0.8)   # ± x, y and up to z above the goal
     states_per_layout: int = 8
 
     @classmethod
@@ -556,6 +559,8 @@ class DissectorAdapter:
         r = self.recipe
         if rng.random() < r.tool_absent_prob:
             return self._far.copy(), True
+        if rng.random() < r.tip_at_goal_prob:
+            return self._tip_at_goal(rng), False
         names = list(cams)
         all_views = rng.random() < r.tip_in_all_views_prob
         for _ in range(300):
@@ -578,6 +583,14 @@ class DissectorAdapter:
                 continue
             return tip, False
         return self._far.copy(), True
+
+    def _tip_at_goal(self, rng) -> np.ndarray:
+        """A tip where a calibration servo ends: on the blade's top-face centre or the cone's
+        vertex, give or take `tip_at_goal_mm` (from 0.1 mm below the goal up); the forceps may
+        touch the body there, so no collision test."""
+        goal = self.static_points["blade_centre" if rng.random() < 0.5 else "cone_vertex"]
+        dx, dy, dz = self.recipe.tip_at_goal_mm
+        return goal + np.array([rng.uniform(-dx, dx), rng.uniform(-dy, dy), rng.uniform(-0.1, dz)])
 
     def _support(self, key: str, cam, tip, light_dir) -> list[np.ndarray]:
         """Points that define a keypoint in the image and must be in view for it to count as

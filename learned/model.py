@@ -150,6 +150,14 @@ def downsample(images_u8: np.ndarray, factor: int = COARSE_DOWNSAMPLE) -> np.nda
     return out
 
 
+# Crop shifts (px) of the fine stage's extra views; odd rows are read mirrored.
+_VIEW_SHIFTS = np.array([[0, 0], [0, 0], [3, 2], [-2, 3], [-3, -2], [2, -3], [2, 3], [-3, 2], [-2, -3]])
+
+
+def _sigmoid(x: np.ndarray) -> np.ndarray:
+    return 1.0 / (1.0 + np.exp(-np.asarray(x, np.float64)))
+
+
 def crop_origins(centres: np.ndarray, size: int = CROP_SIZE) -> np.ndarray:
     """Integer top-left corners (N, 2) of crops centred (to the nearest pixel) on `centres` (N, 2)."""
     return np.floor(np.asarray(centres, float) + 0.5).astype(np.int64) - size // 2
@@ -285,8 +293,30 @@ class KeypointModel(nn.Module):
         pts, logp = soft_argmax(logits, self.config.fine.out_stride)
         return pts, pres, logp
 
+    def fine_points(self, work: np.ndarray, image_index: np.ndarray, centres: np.ndarray,
+                    views: int = 1) -> tuple[np.ndarray, np.ndarray]:
+        """Fine-net points (N, K, 2, work px) and presence logits (N, K) of crops centred on
+        `centres` (N, 2) in work[image_index]. `views` > 1 also reads crops shifted by a few pixels
+        and mirrored (the training augmentations) and takes the per-coordinate median: the
+        soft-argmax's error depends on where in the crop and in the pixel grid the point falls,
+        so a servo's frame-to-frame jitter shrinks at `views`× the fine-net cost."""
+        origins = crop_origins(centres)
+        if views <= 1:
+            fpts, fpres, _ = self.fine_forward(cut_crops(work, image_index, origins))
+            return fpts.cpu().numpy().astype(np.float64) + origins[:, None, :], fpres.cpu().numpy()
+        shifts = _VIEW_SHIFTS[:views]
+        N, V = len(origins), len(shifts)
+        o = (origins[None] + shifts[:, None, :]).reshape(V * N, 2)
+        flip = np.repeat(np.arange(V) % 2 == 1, N)
+        fpts, fpres, _ = self.fine_forward(cut_crops(work, np.tile(image_index, V), o, flip=flip))
+        p = fpts.cpu().numpy().astype(np.float64)
+        p[flip, :, 0] = (CROP_SIZE - 1) - p[flip, :, 0]
+        p = (p + o[:, None, :]).reshape(V, N, -1, 2)
+        return np.median(p, axis=0), np.median(fpres.cpu().numpy().reshape(V, N, -1), axis=0)
+
     @torch.no_grad()
-    def detect(self, images: Sequence[np.ndarray], refine_passes: int | None = None) -> KeypointResult:
+    def detect(self, images: Sequence[np.ndarray], refine_passes: int | None = None,
+               views: int = 1) -> KeypointResult:
         """Every global keypoint in each image (any size; RGB uint8): coarse, then `refine_passes`
         fine crops. Windowed keypoints (`detect_windows`) come out as NaN with confidence 0."""
         t0 = time.perf_counter()
@@ -303,16 +333,13 @@ class KeypointModel(nn.Module):
         idx_img = np.repeat(np.arange(B), G)
         idx_kp = np.tile(glob, B)
         passes = self.config.refine_passes if refine_passes is None else int(refine_passes)
-        for _ in range(max(passes, 0) if G else 0):
+        for i in range(max(passes, 0) if G else 0):
             centres = pts[:, glob].reshape(B * G, 2)
             centres = np.clip(np.nan_to_num(centres), [0, 0], [WORK_SIZE[0] - 1, WORK_SIZE[1] - 1])
-            origins = crop_origins(centres)
-            crops = cut_crops(work, idx_img, origins)
-            fpts, fpres, _ = self.fine_forward(crops)
+            fp, fpres = self.fine_points(work, idx_img, centres, views if i == passes - 1 else 1)
             sel = np.arange(B * G)
-            fp = fpts.cpu().numpy()[sel, idx_kp].astype(np.float64) + origins
-            pts[:, glob] = fp.reshape(B, G, 2)
-            f_conf[:, glob] = torch.sigmoid(fpres).cpu().numpy()[sel, idx_kp].astype(np.float64).reshape(B, G)
+            pts[:, glob] = fp[sel, idx_kp].reshape(B, G, 2)
+            f_conf[:, glob] = _sigmoid(fpres[sel, idx_kp]).reshape(B, G)
         conf = np.minimum(c_conf, f_conf) if passes > 0 else c_conf
         if len(glob) < K:
             win = np.setdiff1d(np.arange(K), glob)
@@ -326,7 +353,7 @@ class KeypointModel(nn.Module):
 
     @torch.no_grad()
     def detect_windows(self, images: Sequence[np.ndarray], image_index, centres, passes: int | None = None,
-                       anchor_threshold: float = 0.5) -> WindowResult:
+                       anchor_threshold: float = 0.5, views: int = 1) -> WindowResult:
         """The windowed keypoints of the instance nearest each window centre (see the module
         docstring): window n is in images[image_index[n]] around centres[n] (original px)."""
         t0 = time.perf_counter()
@@ -347,13 +374,12 @@ class KeypointModel(nn.Module):
         pts = np.full((N, Kw, 2), np.nan)
         reach = 1.5 * self.config.window_radius_px
         n_pass = self.config.window_passes if passes is None else int(passes)
-        for _ in range(max(n_pass, 1)):
-            origins = crop_origins(centre)
-            crops = cut_crops(work, idx, origins)
-            fpts, fpres, _ = self.fine_forward(crops)
-            pts = fpts.cpu().numpy()[:, win].astype(np.float64) + origins[:, None, :]
-            conf = np.minimum(conf, torch.sigmoid(fpres).cpu().numpy()[:, win].astype(np.float64))
-            p_anchor = torch.sigmoid(fpres[:, win[0]]).cpu().numpy()
+        n_pass = max(n_pass, 1)
+        for i in range(n_pass):
+            fp, fpres = self.fine_points(work, idx, centre, views if i == n_pass - 1 else 1)
+            pts = fp[:, win]
+            conf = np.minimum(conf, _sigmoid(fpres[:, win]))
+            p_anchor = _sigmoid(fpres[:, win[0]])
             ok = (p_anchor >= anchor_threshold) & (np.linalg.norm(pts[:, 0] - start, axis=1) <= reach)
             last = centre
             centre = np.where(ok[:, None], np.clip(pts[:, 0], [0, 0], [WORK_SIZE[0] - 1, WORK_SIZE[1] - 1]), centre)

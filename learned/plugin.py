@@ -96,31 +96,34 @@ class _SharedModel:
                 hit = cls._cache[key] = cls(load_weights(weights, device))
             return hit
 
-    def run(self, images: list[np.ndarray], refine_passes: int | None):
+    def run(self, images: list[np.ndarray], refine_passes: int | None, views: int = 1):
         """(points (B, K, 2), confidences (B, K)) for these images, cached by content."""
-        keys = [_image_key(img) + bytes([refine_passes if refine_passes is not None else 255]) for img in images]
+        tag = bytes([refine_passes if refine_passes is not None else 255, views])
+        keys = [_image_key(img) + tag for img in images]
         with self.lock:
             out = {k: self.results[k] for k in keys if k in self.results}
             todo = [i for i, k in enumerate(keys) if k not in out]
             if todo:
-                res = self.model.detect([images[i] for i in todo], refine_passes=refine_passes)
+                res = self.model.detect([images[i] for i in todo], refine_passes=refine_passes, views=views)
                 for j, i in enumerate(todo):
                     out[keys[i]] = self.results[keys[i]] = (res.points[j], res.confidence[j])
                 while len(self.results) > self.keep:
                     self.results.popitem(last=False)
             return [out[k] for k in keys]
 
-    def run_windows(self, images: list[np.ndarray], centres: list[np.ndarray], passes: int | None):
+    def run_windows(self, images: list[np.ndarray], centres: list[np.ndarray], passes: int | None,
+                    views: int = 1):
         """(windowed points (Kw, 2), confidences (Kw,)) per image for a window at each centre
         (original px), cached by image content and centre."""
-        tag = bytes([passes if passes is not None else 255, 0x57])
+        tag = bytes([passes if passes is not None else 255, views, 0x57])
         keys = [_image_key(img) + np.round(np.asarray(c, float), 3).tobytes() + tag for img, c in zip(images, centres)]
         with self.lock:
             out = {k: self.windows[k] for k in keys if k in self.windows}
             todo = [i for i, k in enumerate(keys) if k not in out]
             if todo:
                 res = self.model.detect_windows([images[i] for i in todo], np.arange(len(todo)),
-                                                np.array([centres[i] for i in todo], float), passes=passes)
+                                                np.array([centres[i] for i in todo], float), passes=passes,
+                                                views=views)
                 for j, i in enumerate(todo):
                     out[keys[i]] = self.windows[keys[i]] = (res.points[j], res.confidence[j])
                 while len(self.windows) > self.keep_windows:
@@ -197,7 +200,7 @@ class _Window:
         fu, fv = self.near[cam]
         return np.array([fu * (w - 1), fv * (h - 1)])
 
-    def run(self, shared, frames: list[Frame], passes: int | None, thr: float):
+    def run(self, shared, frames: list[Frame], passes: int | None, thr: float, views: int = 1):
         """Per frame: (points (Kw, 2), conf (Kw,)) of this window, or a not-found reason."""
         out: list = [None] * len(frames)
         imgs, cents, where = [], [], []
@@ -210,7 +213,7 @@ class _Window:
                 imgs.append(f.image)
                 cents.append(c)
                 where.append(i)
-        for i, c, (pts, conf) in zip(where, cents, shared.run_windows(imgs, cents, passes) if imgs else []):
+        for i, c, (pts, conf) in zip(where, cents, shared.run_windows(imgs, cents, passes, views) if imgs else []):
             f = frames[i]
             h, w = f.image.shape[:2]
             lim = self.max_offset_frac * float(np.hypot(w, h))
@@ -245,6 +248,9 @@ class _ModelParams(BaseModel):
                                           "model was trained for plus 25 % (~0.09)")
     window_passes: int | None = Field(None, ge=1, le=6, description="windowed keypoints: crops re-centred on the "
                                                                     "head found; None = the model's (3)")
+    views: int = Field(1, ge=1, le=9, description="fine-stage views averaged (median) in the last pass: crops "
+                                                  "shifted by 2-3 px and mirrored; more views, less frame-to-frame "
+                                                  "jitter for a servo, at this many times the fine-net cost")
 
 
 class _ModelDetector:
@@ -292,7 +298,8 @@ def _keypoint_results(det, frames: list[Frame], k: list[int]) -> list:
     """Per frame: (points (len(k), 2), confidences) of model keypoints `k` or a not-found Detection;
     windowed keypoints through `det._window`, the others through the whole-image model."""
     if det._window.active:
-        res = det._window.run(det._shared, frames, det.params.window_passes, det.params.confidence_threshold)
+        res = det._window.run(det._shared, frames, det.params.window_passes, det.params.confidence_threshold,
+                              det.params.views)
         ix = det._window.index
         return [Detection.not_found(r) if isinstance(r, str) else (r[0][ix], r[1][ix]) for r in res]
     out: list = [None] * len(frames)
@@ -305,7 +312,7 @@ def _keypoint_results(det, frames: list[Frame], k: list[int]) -> list:
             images.append(f.image)
             where.append(i)
     if images:
-        for i, (pts, conf) in zip(where, det._shared.run(images, det.params.refine_passes)):
+        for i, (pts, conf) in zip(where, det._shared.run(images, det.params.refine_passes, det.params.views)):
             out[i] = (pts[k], conf[k])
     return out
 

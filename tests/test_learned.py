@@ -64,6 +64,22 @@ def test_detect_batch_equals_single_frames_and_role_names_the_keypoint(fresh):
     assert not det.detect(Frame("side", 0, 0.0, None)).found
 
 
+def test_more_fine_views_are_a_median_of_shifted_and_mirrored_crops(fresh):
+    """`views` reads the last fine pass in several shifted/mirrored crops: the points change (it
+    is used), stay as accurate, and the result cache keeps the settings apart."""
+    ds = fresh["nominal"]
+    frames = [Frame(str(c), i, 0.0, img) for i, (img, c) in enumerate(zip(ds.images, ds.cameras))]
+    one = LearnedKeypoint({"keypoint": "forceps_tip"}).detect_batch(frames)
+    many = LearnedKeypoint({"keypoint": "forceps_tip", "views": 9}).detect_batch(frames)
+    e1, vis = _errors(ds, "forceps_tip", one)
+    e9, _ = _errors(ds, "forceps_tip", many)
+    assert len(e9) >= 0.8 * vis and np.median(e9) < 1.5, np.round(e9, 2)
+    moved = [np.linalg.norm(a.points[0] - b.points[0]) for a, b in zip(one, many) if a.found and b.found]
+    assert 0 < np.max(moved) < 3.0, np.round(moved, 3)
+    with pytest.raises(ValueError):
+        LearnedKeypoint({"keypoint": "forceps_tip", "views": 10})
+
+
 def test_not_found_on_images_without_the_object(fresh):
     tip = LearnedKeypoint({"keypoint": "forceps_tip"})
     blade = LearnedKeypoint({"keypoint": "blade_centre"})
