@@ -16,6 +16,19 @@ training distribution, fresh seed) and runs on them:
 and prints ms per frame, ms per frame pair, found / visible and the error vs ground truth (median,
 p95 px over visible frames where found). Times are wall-clock means after a warm-up call; other
 load on the machine shows in them.
+
+    python benchmarks/learned_inference.py --scene screwcell [--frames 12] [--angle 90] [--views 1]
+
+EXP-2 instead: the rendered UR10 cell of rigs/screwcell_rendered.yaml (640x480, cameras
+`--angle` degrees apart) with the screwdriver where the screwdriving task takes it (on each
+screw's axis 0.3-30 mm above the head, tool axis along the screw axis), per frame pair:
+
+    learned tool_tip                  the tip alone (what the point servo reads each tick)
+    learned tip + 3 heads + 3 axes    every learned role of rigs/screwcell_learned.yaml
+    OpenCV screwdriver_tip / the same set with screw_head, screw_axis and shaft_axis
+
+with the error vs ground truth in 640x480 px (tip, heads; axis angles in degrees). `--views`
+sets the learned detectors' fine-stage views.
 """
 from __future__ import annotations
 
@@ -48,14 +61,116 @@ def _accuracy(dets, ds, k):
     return f"{len(err):4d}/{int(vis.sum()):<4d} {np.median(e):10.3f} {np.percentile(e, 95):7.3f}"
 
 
+def _screwcell(args) -> int:
+    import torch
+    from uibvs_learned.plugin import LearnedAxis, LearnedKeypoint
+    from uibvs_plugins.vision_screw import ScrewAxis, ScrewdriverTip, ScrewHead, ShaftAxis
+    from uibvs_sim.screwcell import screw_image_positions, screwcell_world
+    from uibvs_sim.ur10 import angles_from_axis
+
+    world = screwcell_world(image_size=(640, 480), camera_angle_deg=args.angle)
+    near = screw_image_positions(camera_angle_deg=args.angle)
+    arm, screws = world.arm, world.screw_states
+    lp = {"threads": args.threads or 1, "views": args.views}
+    tip = {"learned": LearnedKeypoint({**lp, "weights": "screwcell_keypoints", "keypoint": "tool_tip"}),
+           "OpenCV": ScrewdriverTip({})}
+    heads = {"learned": {n: LearnedKeypoint({**lp, "weights": "screwcell_keypoints", "keypoint": "screw_head",
+                                             "near": near[n]}) for n in screws},
+             "OpenCV": {n: ScrewHead({"near": near[n]}) for n in screws}}
+    axes = {"learned": {n: LearnedAxis({**lp, "near": near[n]}) for n in screws},
+            "OpenCV": {n: ScrewAxis({"near": near[n]}) for n in screws}}
+    shaft = ShaftAxis({})
+    distances = np.geomspace(0.3, 30.0, max(1, int(np.ceil(args.frames / len(screws)))))
+    pairs, truths = [], []
+    for d in distances:
+        for s in screws.values():
+            target = np.concatenate([s.head_mm + d * s.axis, angles_from_axis(-s.axis)])
+            arm._q = arm.inverse_kinematics(target, arm.joint_positions()).copy()   # teleport: a static scene
+            pairs.append([Frame(c, len(pairs), 0.0, world.render(c)) for c in ("overhead", "side")])
+            truths.append({c: world.project(c) for c in ("overhead", "side")})
+    pairs, truths = pairs[:args.frames], truths[:args.frames]
+    caches = [tip["learned"]._shared.results, tip["learned"]._shared.windows]
+
+    def fresh(fn):
+        def call():
+            for c in caches:
+                c.clear()
+            return fn()
+        return call
+
+    def point_errors(det_of, key_of):
+        err = []
+        for pair, truth in zip(pairs, truths):
+            for name, det in det_of.items():
+                for f, d in zip(pair, det.detect_batch(pair) if hasattr(det, "detect_batch")
+                                else [det.detect(f) for f in pair]):
+                    t = truth[f.camera][key_of(name)]
+                    if d.found and np.all(np.isfinite(t)):
+                        err.append(float(np.linalg.norm(d.points[0] - t)))
+        return np.array(err) if err else np.array([np.nan])
+
+    def axis_errors(det_of):
+        err = []
+        for pair, truth in zip(pairs, truths):
+            for name, det in det_of.items():
+                for f, d in zip(pair, [det.detect(f) for f in pair]):
+                    t = truth[f.camera]
+                    du, dv = t[f"{name}_head"] - t[f"{name}_shank"]
+                    if d.found and np.isfinite(du):
+                        e = np.degrees(d.angle - np.arctan2(dv, du))
+                        err.append(abs((e + 180.0) % 360.0 - 180.0))
+        return np.array(err) if err else np.array([np.nan])
+
+    def all_roles(kind):
+        def call(pair):
+            out = [tip[kind].detect_batch(pair) if kind == "learned" else [tip[kind].detect(f) for f in pair]]
+            for n in screws:
+                for det in (heads[kind][n], axes[kind][n]):
+                    out.append(det.detect_batch(pair) if kind == "learned" else [det.detect(f) for f in pair])
+            if kind == "OpenCV":
+                out.append([shaft.detect(f) for f in pair])
+            return out
+        return call
+
+    for c in caches:
+        c.clear()
+    rows = []
+    for kind in ("learned", "OpenCV"):
+        t_tip = _mean_time([fresh(lambda p=p: [tip[kind].detect(f) for f in p]) for p in pairs])
+        t_all = _mean_time([fresh(lambda p=p: all_roles(kind)(p)) for p in pairs])
+        e_tip = point_errors({"tool": tip[kind]}, lambda n: "tool_tip")
+        e_head = point_errors(heads[kind], lambda n: f"{n}_head")
+        e_axis = axis_errors(axes[kind])
+        rows.append((kind, t_tip, t_all, e_tip, e_head, e_axis))
+    print(f"{len(pairs)} frame pairs (screw cell, 640x480, cameras {args.angle:g} deg apart, tool on the screw "
+          f"axes 0.3-30 mm above the heads), torch {torch.__version__}, {args.threads or 1} thread(s), "
+          f"learned views {args.views}")
+    print(f"{'detectors':10} {'ms/pair tip':>12} {'ms/pair all':>12} {'tip px med/p95':>16} "
+          f"{'head px med/p95':>16} {'axis deg med/p95':>17}")
+    for kind, t_tip, t_all, e_tip, e_head, e_axis in rows:
+        stats = [f"{np.median(e):.2f} / {np.percentile(e, 95):.2f}" for e in (e_tip, e_head, e_axis)]
+        print(f"{kind:10} {1e3 * t_tip:12.1f} {1e3 * t_all:12.1f} {stats[0]:>16} {stats[1]:>16} {stats[2]:>17}")
+    print("'all' = tool tip + 3 screw heads + 3 screw axes (+ OpenCV shaft_axis, which the learned rig also uses)")
+    world.close()
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--frames", type=int, default=20, help="rendered states (each = one frame per camera)")
-    ap.add_argument("--weights", default="dissector_keypoints")
+    ap.add_argument("--scene", default="dissector", choices=["dissector", "screwcell"])
+    ap.add_argument("--frames", type=int, default=None,
+                    help="rendered states, each one frame per camera (default 20 dissector, 12 screwcell)")
+    ap.add_argument("--weights", default="dissector_keypoints", help="dissector: the learned model")
     ap.add_argument("--threads", type=int, default=1, help="torch CPU threads (the plugin's default: 1)")
-    ap.add_argument("--recipe", default="nominal", choices=["nominal", "randomised"])
-    ap.add_argument("--seed", type=int, default=7)
+    ap.add_argument("--recipe", default="nominal", choices=["nominal", "randomised"], help="dissector frames")
+    ap.add_argument("--seed", type=int, default=7, help="dissector frames")
+    ap.add_argument("--angle", type=float, default=90.0, help="screwcell: degrees between the cameras")
+    ap.add_argument("--views", type=int, default=1, help="screwcell: the learned detectors' fine-stage views")
     args = ap.parse_args(argv)
+    if args.scene == "screwcell":
+        args.frames = args.frames or 12
+        return _screwcell(args)
+    args.frames = args.frames or 20
 
     import torch
     from uibvs_learned.plugin import LearnedKeypoint
