@@ -2,11 +2,12 @@
 compare the stored joint positions with the simulation's ground truth (the paper's Table I).
 
     python -m uibvs_sim.exp1 [--runs 10] [--speeds 1 2 3 4] [--rig RIG] [--out DIR] [--bump]
+                             [--set [rig.]PATH=VALUE ...]
 
-Writes into OUT: `table.md` (mean and std of the error per point and speed, in mm, signed per
+Writes into OUT: `table.md` (a header naming task, rig and settings, then the mean and std of the error per point and speed, in mm, signed per
 axis and as a distance), `results.yaml` (every run), `scatter_<point>.png` (final positions on the
 XY/YZ/XZ planes relative to ground truth), `trajectory.png` and `blade_velocity.png` (from the
-first run), and one run folder per run under `runs/`. `--bump` rotates the side camera by 3°
+first run), and one run folder per run under `runs/`; table and results after every run. `--bump` rotates the side camera by 3°
 about its centre in the middle of the blade approach (the paper's robustness claim): about its
 optical axis by default (`--bump-axis roll`); at this magnification a 3° pan or tilt moves the
 whole view ~135 px and the goal out of the image.
@@ -28,7 +29,8 @@ from uibvs_bt.rig import load_rig
 from uibvs_bt.runner import run_task
 from uibvs_bt.tree.spec import load_task
 
-ROOT = Path(__file__).resolve().parents[1]
+from . import REPO_ROOT as ROOT, repo_relative
+
 DEFAULT_TASK = ROOT / "tasks" / "dissector_calibration.yaml"
 DEFAULT_RIG = ROOT / "rigs" / "dissector_rendered.yaml"
 POINTS = ("home", "blade", "tray")
@@ -192,27 +194,38 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--bump-axis", choices=sorted(BUMP_AXES), default="roll",
                     help="camera axis of the bump: roll (optical axis, default), pan or tilt; at the "
                          "scene's magnification a 3° pan or tilt moves the image ~135 px, out of view")
-    ap.add_argument("--set", action="append", default=[], metavar="rig.PATH=VALUE",
-                    help="extra rig value, e.g. rig.robot.params.image_size=[640,480]")
+    ap.add_argument("--set", action="append", default=[], metavar="[rig.]PATH=VALUE",
+                    help="task parameter (e.g. tolerance_px=0.5) or rig value "
+                         "(e.g. rig.robot.params.image_size=[640,480])")
     args = ap.parse_args(argv)
-    extra = {}
+    task_params, extra = {}, {}
     for item in args.set:
+        if "=" not in item:
+            ap.error(f"--set expects KEY=VALUE, got {item!r}")
         k, v = item.split("=", 1)
-        extra[k[4:] if k.startswith("rig.") else k] = yaml.safe_load(v)
+        if k.startswith("rig."):
+            extra[k[4:]] = yaml.safe_load(v)
+        else:
+            task_params[k] = yaml.safe_load(v)
     args.out.mkdir(parents=True, exist_ok=True)
+    header = (f"EXP-1: task `{repo_relative(args.task)}`, rig `{repo_relative(args.rig)}`"
+              + "".join(f", {k}={v}" for k, v in {**task_params, **{f"rig.{k}": v for k, v in extra.items()}}.items())
+              + (f", side camera bumped 3° ({args.bump_axis})" if args.bump else "") + "\n\n")
     runs: list[CalibrationRun] = []
     for v in args.speeds:
         for i in range(args.runs):
             seed = 1000 * int(round(v * 10)) + i
-            run = calibrate_once(args.task, args.rig, seed, v, args.out / "runs", args.bump, extra, args.bump_axis)
+            run = calibrate_once(args.task, args.rig, seed, v, args.out / "runs", args.bump, extra, args.bump_axis,
+                                 task_params)
             runs.append(run)
             worst = max((np.sqrt(np.nansum(np.square(e))) for e in run.errors_mm.values()), default=np.nan)
             print(f"speed {v:g} mm/s run {i + 1}/{args.runs}: {run.status} in {run.wall_s:.1f} s wall, "
-                  f"worst point error {worst:.4f} mm" + (" (camera bumped)" if run.bumped else ""),
-                  file=sys.stderr)
-    table = table_markdown(runs, args.speeds)
-    (args.out / "table.md").write_text(table)
-    (args.out / "results.yaml").write_text(yaml.safe_dump([r.__dict__ for r in runs], sort_keys=False))
+                  f"worst point error {worst:.4f} mm" + (" (camera bumped)" if run.bumped else "")
+                  + ("" if run.status == "succeeded" else f" — {run.reason}"), file=sys.stderr)
+            # after every run, so an interrupted study keeps what it measured
+            table = header + table_markdown(runs, args.speeds)
+            (args.out / "table.md").write_text(table)
+            (args.out / "results.yaml").write_text(yaml.safe_dump([r.__dict__ for r in runs], sort_keys=False))
     scatter_plots(runs, args.out)
     first_ok = next((r for r in runs if r.status == "succeeded"), None)
     if first_ok:

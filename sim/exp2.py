@@ -54,9 +54,9 @@ from uibvs_bt.rig import load_rig
 from uibvs_bt.runner import run_task
 from uibvs_bt.tree.spec import load_task, task_rig_file
 
+from . import REPO_ROOT as ROOT, repo_relative
 from .ur10 import axis_from_angles
 
-ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_TASK = ROOT / "tasks" / "screwdriving.yaml"
 IMAGE_RIG = ROOT / "rigs" / "screwcell_rendered.yaml"
 TRUTH_RIG = ROOT / "rigs" / "screwcell_rendered_truth.yaml"
@@ -420,10 +420,10 @@ def write_outputs(runs: list[ScrewdrivingRun], angles, forms, out: Path, rig: Pa
     """table.md, results.yaml and (with `plots`) the plots; `settings` are the --set overrides the runs used."""
     table = table_markdown(runs, angles, forms)
     sets = "; with " + ", ".join(f"`{x}`" for x in settings) if settings else ""
-    header = (f"EXP-2 screwdriving, rig `{_rel(rig)}` ({rig_why}), task `{_rel(task)}`{sets}.\n"
+    header = (f"EXP-2 screwdriving, rig `{repo_relative(rig)}` ({rig_why}), task `{repo_relative(task)}`{sets}.\n"
               "Error = stored aligned pose − ground truth (tip vs head in mm, tool axis vs screw axis in deg).\n\n")
     (out / "table.md").write_text(header + table)
-    doc = {"rig": _rel(rig), "rig_choice": rig_why, "task": _rel(task), "settings": list(settings or []),
+    doc = {"rig": repo_relative(rig), "rig_choice": rig_why, "task": repo_relative(task), "settings": list(settings or []),
            "angles_deg": [float(a) for a in angles], "forms": list(forms), "runs": [_plain(r) for r in runs]}
     (out / "results.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
     if not plots:
@@ -452,13 +452,6 @@ def load_results(path: Path, reevaluate: bool = True) -> tuple[list[Screwdriving
             run.screws = evaluate_run(Path(run.run_dir), yaml.safe_load(final.read_text()))
         runs.append(run)
     return runs, doc
-
-
-def _rel(path: Path) -> str:
-    try:
-        return str(Path(path).resolve().relative_to(ROOT))
-    except ValueError:
-        return str(path)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -506,14 +499,14 @@ def main(argv: list[str] | None = None) -> int:
     if rig is None:
         ap.error(f"{args.task} names no rig: pass --rig")
     forms = list(FORMS) if args.form == "both" else [args.form]
-    print(f"rig: {_rel(rig)} ({why}); {args.runs} run(s) x {len(args.angles)} angle(s) x {len(forms)} form(s)"
+    print(f"rig: {repo_relative(rig)} ({why}); {args.runs} run(s) x {len(args.angles)} angle(s) x {len(forms)} form(s)"
           + (f" at {args.image_size[0]}x{args.image_size[1]}" if args.image_size else ""), file=sys.stderr)
     args.out.mkdir(parents=True, exist_ok=True)
     runs: list[ScrewdrivingRun] = []
     angles = list(args.angles)
     if args.append and (args.out / "results.yaml").is_file():
         runs, doc = load_results(args.out / "results.yaml", reevaluate=False)
-        same = {"rig": (doc["rig"], _rel(rig)), "task": (doc.get("task", _rel(DEFAULT_TASK)), _rel(args.task)),
+        same = {"rig": (doc["rig"], repo_relative(rig)), "task": (doc.get("task", repo_relative(DEFAULT_TASK)), repo_relative(args.task)),
                 "settings": (doc.get("settings") or [], list(args.set)),
                 "forms": (doc["forms"], forms)}
         differ = [f"{k}: {old!r} there, {new!r} now" for k, (old, new) in same.items() if old != new]
