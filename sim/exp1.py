@@ -76,7 +76,8 @@ def calibrate_once(task_file: Path, rig_file: Path, seed: int, speed_mm_s: float
     counts_s = speed_mm_s * COUNTS_PER_MM
     rig_over = {"robot.params.speed_counts_s": counts_s, **(extra_rig or {})}
     rig = load_rig(rig_file, reg, rig_over)
-    task = load_task(task_file, reg, rig.roles(), {"speed": counts_s, **(task_params or {})})
+    task = load_task(task_file, reg, rig.roles(), {"speed": counts_s, **(task_params or {})},
+                     rig_params=rig.task_params)
     hook = _bump_hook("side", 3.0, "servo blade", axis=bump_axis) if bump else None
     t0 = time.perf_counter()
     result = run_task(task, rig, reg, out=out, seed=seed, progress=None, on_tick=hook)

@@ -198,7 +198,8 @@ def drive_once(task_file: Path, rig_file: Path, seed: int, angle_deg: float, for
     over.update(extra_rig or {})
     rig = load_rig(rig_file, reg, over)
     size = getattr(rig.robot.params, "image_size", None)
-    task = load_task(task_file, reg, rig.roles(), {"form": form, **(task_params or {})})
+    task = load_task(task_file, reg, rig.roles(), {"form": form, **(task_params or {})},
+                     rig_params=rig.task_params)
     seen = {}
 
     def grab(tick, ctx):

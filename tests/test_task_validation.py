@@ -536,6 +536,39 @@ def test_set_of_an_unknown_task_parameter(tmp_path, reg):
     assert load_task(f, reg, overrides={"speed": 100}).params == {"speed": 100}
 
 
+def test_rig_task_params_replace_the_task_files_values_and_set_replaces_both(tmp_path, reg):
+    """A rig supplies values for parameters that depend on it (e.g. a tolerance matched to its
+    detectors); the task's own names only, so one rig serves tasks with other parameters."""
+    f = write(tmp_path, "t.yaml", """
+        task: t
+        params: {secs: 1, label: a}
+        tree: {wait: {seconds: "${secs}"}}
+        """)
+    rig_params = {"secs": 2, "tolerance_px": 0.5}          # tolerance_px: not a parameter of this task
+    task = load_task(f, reg, rig_params=rig_params)
+    assert task.params == {"secs": 2, "label": "a"} and task.params_from_rig == {"secs": 2}
+    assert task.as_data()["params_from_rig"] == {"secs": 2}
+    assert task.root.params.seconds == 2
+    over = load_task(f, reg, overrides={"secs": 3}, rig_params=rig_params)
+    assert over.params["secs"] == 3 and over.params_from_rig == {}
+    assert "params_from_rig" not in load_task(f, reg).as_data()
+    # a value from the rig is checked like a written one
+    with pytest.raises(InvalidFile):
+        load_task(f, reg, rig_params={"secs": "soon"})
+
+
+def test_rig_task_params_must_be_a_mapping(tmp_path, reg):
+    text = STAGE_RIG.read_text() + "\ntask_params: [tolerance_px, 0.5]\n"
+    bad = tmp_path / "rig.yaml"
+    bad.write_text(text)
+    with pytest.raises(InvalidFile) as exc:
+        load_rig(bad, reg)
+    assert any("task_params must be a mapping" in d.message for d in exc.value.diagnostics)
+    good = tmp_path / "good.yaml"
+    good.write_text(STAGE_RIG.read_text() + "\ntask_params: {tolerance_px: 0.5}\n")
+    assert load_rig(good, reg).task_params == {"tolerance_px": 0.5}
+
+
 def test_set_value_is_checked_like_a_written_one(tmp_path, reg):
     f = write(tmp_path, "t.yaml", """
         task: t

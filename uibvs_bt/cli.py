@@ -62,10 +62,13 @@ def cmd_run(args) -> int:
             raise InvalidFile([Diagnostic(None, f"{task_file}: no rig given",
                                           hint="pass --rig RIG or name one in the task with 'rig:'")])
         rig = load_rig(rig_file, reg, rig_sets)
-        task = load_task(task_file, reg, rig.roles(), task_sets, args.include_path)
+        task = load_task(task_file, reg, rig.roles(), task_sets, args.include_path, rig.task_params)
     except InvalidFile as exc:
         _print_diags(exc.diagnostics)
         return EXIT_INVALID
+    if task.params_from_rig:
+        print("task parameters from the rig: " + ", ".join(f"{k}={v}" for k, v in task.params_from_rig.items()),
+              file=sys.stderr)
     try:
         result = run_task(task, rig, reg, out=args.out, seed=args.seed,
                           progress=None if args.quiet else sys.stderr, max_ticks=args.max_ticks,
@@ -92,11 +95,13 @@ def cmd_validate(args) -> int:
         rig_file = _rig_path(args, task_file)
         if rig_file is not None:
             try:
-                roles = load_rig(rig_file, reg).roles()
+                rig = load_rig(rig_file, reg)
+                roles = rig.roles()
             except InvalidFile as exc:
                 diags += exc.diagnostics
         try:
-            load_task(task_file, reg, roles, include_path=args.include_path)
+            load_task(task_file, reg, roles, include_path=args.include_path,
+                      rig_params=rig.task_params if rig_file is not None and roles is not None else None)
         except InvalidFile as exc:
             diags += exc.diagnostics
         ok = ok and not diags

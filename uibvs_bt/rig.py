@@ -27,7 +27,7 @@ from .tree.spec import pydantic_diagnostics
 from .tree.source import (Diagnostic, InvalidFile, LDict, Mark, key_mark_of, load_yaml_file,
                           mark_of, plain)
 
-RIG_KEYS = ("rig", "description", "frame_rate_hz", "robot", "cameras", "detectors")
+RIG_KEYS = ("rig", "description", "frame_rate_hz", "robot", "cameras", "detectors", "task_params")
 SECTION_KIND = {"robot": "robots", "cameras": "cameras", "detectors": "detectors"}
 
 
@@ -49,6 +49,10 @@ class RigSpec:
     cameras: dict[str, PluginBinding]
     detectors: dict[str, PluginBinding]
     data: dict = field(default_factory=dict)        # resolved plain data, for run records
+    # Values for task parameters that depend on this rig (e.g. a servo tolerance matched to its
+    # detectors' noise): they replace the task file's values, `--set` replaces both; names a task
+    # does not declare are not used by it (a rig serves several tasks).
+    task_params: dict = field(default_factory=dict)
 
     def roles(self) -> dict[str, set[str]]:
         return {"cameras": set(self.cameras), "detectors": set(self.detectors)}
@@ -142,11 +146,17 @@ def validate_rig(doc: dict, registry: Registry, path: Path | None, diags=None) -
                 sections[section][role] = bound
     if "cameras" not in doc:
         diags.append(Diagnostic(top, "missing 'cameras'", expected="cameras: {<role>: {plugin: ...}}"))
+    task_params = doc.get("task_params") or {}
+    if not isinstance(task_params, dict) or not all(isinstance(k, str) and k for k in task_params):
+        diags.append(Diagnostic(mark_of(doc, "task_params", top), "task_params must be a mapping "
+                                "parameter name → value", expected="task_params: {tolerance_px: 0.5}",
+                                found=repr(plain(task_params))))
+        task_params = {}
     if diags:
         raise InvalidFile(diags)
     name = doc.get("rig") or (path.stem if path else "rig")
     return RigSpec(str(name), path, float(rate), robot, sections["cameras"], sections["detectors"],
-                   plain(doc))
+                   plain(doc), plain(task_params))
 
 
 def build_rig(spec: RigSpec, registry: Registry, seed: int | None = None) -> tuple[Rig, RigContext]:

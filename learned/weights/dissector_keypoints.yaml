@@ -17,7 +17,7 @@ input:
 parameters:
   coarse: 83712
   fine: 131988
-weights_file_bytes: 477383
+weights_file_bytes: 477575
 training:
   config:
     keypoints:
@@ -42,28 +42,32 @@ training:
     crop_border_px: 4.0
     flip_prob: 0.5
     threads: 0
+    fine_window_frac: 0.5
+    window_radius_px: 28.0
+    window_sep_frac: 0.4
+    window_absent_px: 12.0
   seed: 0
   stages:
     coarse:
       steps: 1600
-      seconds: 554.4
-      steps_per_s: 2.89
-      machine_load_5min: 3.58
-      loss_first_20: 20.1777
-      loss_last_50: 3.2459
+      seconds: 447.9
+      steps_per_s: 3.57
+      machine_load_5min: 4.46
+      loss_first_20: 19.6329
+      loss_last_50: 3.2572
     fine:
       steps: 1600
-      seconds: 894.1
-      steps_per_s: 1.79
-      machine_load_5min: 2.4
-      loss_first_20: 15.3903
-      loss_last_50: 3.8255
-  total_seconds: 1448.5
+      seconds: 920.5
+      steps_per_s: 1.74
+      machine_load_5min: 2.92
+      loss_first_20: 14.6491
+      loss_last_50: 3.7643
+  total_seconds: 1368.4
   machine: x86_64
   torch: 2.13.0+cpu
   threads: auto (1 or all cores, by timing)
 data:
-  file: runs/learned/train.npz
+  file: runs/learned_v2/train.npz
   images: 8000
   seed: 0
   recipe: randomised
@@ -104,6 +108,11 @@ data:
     tip_pixel_margin: 0.1
     tool_absent_prob: 0.06
     tip_in_all_views_prob: 0.5
+    tip_at_goal_prob: 0.3
+    tip_at_goal_mm:
+    - 0.6
+    - 0.6
+    - 0.8
     states_per_layout: 8
   appearance:
     background_texture_prob: 0.75
@@ -130,7 +139,7 @@ data:
     - 0.0
     - 6.0
     empty_image_prob: 0.02
-  render_seconds: 512.2
+  render_seconds: 207.8
   regenerate: python -m uibvs_learned.data --n 8000 --seed 0 --recipe randomised --out FILE
 held_out:
   test:
@@ -138,113 +147,113 @@ held_out:
     threshold: 0.5
     keypoints:
       forceps_tip:
-        visible: 403
-        found_rate: 0.9752
+        visible: 451
+        found_rate: 0.9712
         found:
-          n: 393
-          median_px: 0.718
-          p95_px: 2.228
-          max_px: 22.206
+          n: 438
+          median_px: 0.691
+          p95_px: 1.911
+          max_px: 87.981
         all_visible:
-          n: 403
-          median_px: 0.726
-          p95_px: 2.26
-          max_px: 22.206
+          n: 451
+          median_px: 0.708
+          p95_px: 2.021
+          max_px: 87.981
         coarse_all_visible:
-          n: 403
-          median_px: 1.357
-          p95_px: 5.595
-          max_px: 44.475
-        false_positive_rate: 0.0152
-        false_positives: 3
-        hidden: 197
+          n: 451
+          median_px: 1.173
+          p95_px: 4.444
+          max_px: 105.478
+        false_positive_rate: 0.0604
+        false_positives: 9
+        hidden: 149
       blade_centre:
-        visible: 516
-        found_rate: 0.9632
+        visible: 521
+        found_rate: 0.9712
         found:
-          n: 497
-          median_px: 0.429
-          p95_px: 2.314
-          max_px: 110.97
+          n: 506
+          median_px: 0.459
+          p95_px: 2.071
+          max_px: 60.87
         all_visible:
-          n: 516
-          median_px: 0.43
-          p95_px: 2.487
-          max_px: 110.97
+          n: 521
+          median_px: 0.458
+          p95_px: 2.087
+          max_px: 60.87
         coarse_all_visible:
-          n: 516
-          median_px: 1.032
-          p95_px: 4.633
-          max_px: 80.638
-        false_positive_rate: 0.0595
-        false_positives: 5
-        hidden: 84
+          n: 521
+          median_px: 1.12
+          p95_px: 4.021
+          max_px: 61.194
+        false_positive_rate: 0.1392
+        false_positives: 11
+        hidden: 79
     data:
       recipe_name: randomised
       seed: 1000
       scene_file_sha256: 503dd708fc4a3b51
     inference_ms:
-      frame: 27.62
-      pair: 35.16
+      frame: 14.87
+      pair: 27.15
       threads: 1
       frames_timed: 40
-      machine_load_1min: 4.32
+      machine_load_1min: 2.61
   test_nominal:
     images: 300
     threshold: 0.5
     keypoints:
       forceps_tip:
-        visible: 290
+        visible: 293
         found_rate: 1.0
         found:
-          n: 290
-          median_px: 0.388
-          p95_px: 1.132
-          max_px: 4.385
-        all_visible:
-          n: 290
-          median_px: 0.388
-          p95_px: 1.132
-          max_px: 4.385
-        coarse_all_visible:
-          n: 290
-          median_px: 0.872
-          p95_px: 2.111
-          max_px: 5.686
-        false_positive_rate: 0.3
-        false_positives: 3
-        hidden: 10
-      blade_centre:
-        visible: 294
-        found_rate: 0.9966
-        found:
           n: 293
-          median_px: 0.293
-          p95_px: 0.921
-          max_px: 3.699
+          median_px: 0.468
+          p95_px: 1.146
+          max_px: 2.764
         all_visible:
-          n: 294
-          median_px: 0.294
-          p95_px: 0.919
-          max_px: 3.699
+          n: 293
+          median_px: 0.468
+          p95_px: 1.146
+          max_px: 2.764
         coarse_all_visible:
-          n: 294
-          median_px: 0.86
-          p95_px: 1.934
-          max_px: 5.657
-        false_positive_rate: 0.8333
-        false_positives: 5
-        hidden: 6
+          n: 293
+          median_px: 0.825
+          p95_px: 2.412
+          max_px: 3.9
+        false_positive_rate: 0.2857
+        false_positives: 2
+        hidden: 7
+      blade_centre:
+        visible: 296
+        found_rate: 1.0
+        found:
+          n: 296
+          median_px: 0.276
+          p95_px: 0.74
+          max_px: 2.409
+        all_visible:
+          n: 296
+          median_px: 0.276
+          p95_px: 0.74
+          max_px: 2.409
+        coarse_all_visible:
+          n: 296
+          median_px: 0.767
+          p95_px: 1.981
+          max_px: 8.105
+        false_positive_rate: 1.0
+        false_positives: 4
+        hidden: 4
     data:
       recipe_name: nominal
       seed: 2000
       scene_file_sha256: 503dd708fc4a3b51
     inference_ms:
-      frame: 23.87
-      pair: 38.38
+      frame: 14.55
+      pair: 28.46
       threads: 1
       frames_timed: 40
-      machine_load_1min: 4.43
+      machine_load_1min: 2.63
 targets:
   median_px: 1.0
   p95_px: 3.0
@@ -255,5 +264,9 @@ targets:
     test_nominal:
       forceps_tip: true
       blade_centre: true
-limits: Trained on renders of the EXP-1 dissector scene only (pybullet TinyRenderer, no lens distortion); errors
-  are against ideal projections of the geometric points.
+limits: 'Trained on renders of the EXP-1 dissector scene only (pybullet TinyRenderer, no lens distortion, the scene
+  file of the digest above); errors are against ideal projections of the geometric points. Occlusion is learned
+  only roughly: a blade middle behind the thin forceps shaft is usually still reported (1-2 px off), and a tip hidden
+  behind the cone or blade is sometimes mistaken for the visible end of the shaft. A keypoint whose defining parts
+  leave the image (blade end, forceps taper) is meant to be not found. A few gross outliers remain on the randomised
+  set (max column): backgrounds of the blade''s own hue.'

@@ -129,10 +129,13 @@ class TaskSpec:
     description: str = ""
     rig: Path | None = None
     params: dict = field(default_factory=dict)
+    params_from_rig: dict = field(default_factory=dict)   # the rig's task_params this task took
 
     def as_data(self) -> dict:
-        return {"task": self.name, "description": self.description,
-                "params": self.params, "tree": self.root.as_data()}
+        data = {"task": self.name, "description": self.description, "params": self.params}
+        if self.params_from_rig:
+            data["params_from_rig"] = self.params_from_rig
+        return {**data, "tree": self.root.as_data()}
 
 
 @dataclass
@@ -238,7 +241,8 @@ class TaskLoader:
         self._loaded: set[Path] = set()  # files whose subtrees are collected (diamond includes)
 
     # public --------------------------------------------------------------------------------
-    def load(self, path: Path | str, overrides: dict[str, Any] | None = None) -> TaskSpec:
+    def load(self, path: Path | str, overrides: dict[str, Any] | None = None,
+             rig_params: dict[str, Any] | None = None) -> TaskSpec:
         """Return the validated task or raise InvalidFile with every problem found."""
         path = Path(path)
         doc = self._read(path)
@@ -246,12 +250,14 @@ class TaskLoader:
             raise InvalidFile(self.diags)
         self._loaded.add(path.resolve())
         self._collect_subtrees(doc, path, [path.resolve()])
-        params = self._task_params(doc, path, overrides or {})
+        declared = doc.get("params") if isinstance(doc.get("params"), dict) else {}
+        from_rig = {k: v for k, v in (rig_params or {}).items() if k in declared and k not in (overrides or {})}
+        params = self._task_params(doc, path, {**from_rig, **(overrides or {})})
         self._task_env = params
         raw_params = doc.get("params")
         self._task_marks = {k: mark_of(raw_params, k) for k in params
                             if isinstance(raw_params, LDict) and k in raw_params.value_marks
-                            and k not in (overrides or {})}
+                            and k not in (overrides or {}) and k not in from_rig}
         name = doc.get("task")
         if not isinstance(name, str) or not name:
             self._err(mark_of(doc, "task") if "task" in doc else doc.mark,
@@ -270,7 +276,7 @@ class TaskLoader:
             raise InvalidFile(self._unique(self.diags))
         rig = doc.get("rig")
         return TaskSpec(name, path, root, str(doc.get("description", "") or ""),
-                        (path.parent / rig) if isinstance(rig, str) else None, plain(params))
+                        (path.parent / rig) if isinstance(rig, str) else None, plain(params), plain(from_rig))
 
     # helpers ----------------------------------------------------------------------------------
     def _err(self, mark, message, expected=None, found=None, hint=None) -> None:
@@ -655,6 +661,10 @@ def task_rig_file(task_file) -> Path | None:
     return task_file.parent / rig if isinstance(rig, str) else None
 
 
-def load_task(path, registry: Registry, rig_roles=None, overrides=None, include_path=None) -> TaskSpec:
-    """Load and validate a task file (raises InvalidFile listing every problem)."""
-    return TaskLoader(registry, rig_roles, include_path).load(path, overrides)
+def load_task(path, registry: Registry, rig_roles=None, overrides=None, include_path=None,
+              rig_params=None) -> TaskSpec:
+    """Load and validate a task file (raises InvalidFile listing every problem).
+
+    Parameter values: the task file's, replaced by the rig's `task_params` that the task declares
+    (`rig_params`), replaced by `overrides` (e.g. `--set`), which must all be declared."""
+    return TaskLoader(registry, rig_roles, include_path).load(path, overrides, rig_params)
