@@ -1,7 +1,8 @@
 """EXP-1 end to end in the rendered dissector scene (pybullet frames, shadows): the full
 self-calibration task — cone vertex, blade, 1-DoF shadow servo to the tray — on the default rig
-(OpenCV detectors on the rendered 320×240 images), checked against ground truth; and the Table I
-arithmetic."""
+(OpenCV detectors on the rendered 320×240 images) and on the learned rig (keypoint CNN for the
+forceps tip and the blade centre, swapped in by the rig file only), checked against ground truth;
+and the Table I arithmetic."""
 import numpy as np
 import pytest
 import yaml
@@ -32,6 +33,22 @@ def test_full_rendered_calibration_matches_ground_truth(rendered_run):
     assert stored["home"]["converted"]["values"]["x"] == pytest.approx(
         stored["home"]["values"]["x"] / COUNTS_PER_MM)
     assert list(stored["tray"]["values"]) == ["z"]
+
+
+def test_learned_rig_calibrates_with_the_rig_file_only(tmp_path):
+    """The same task on rigs/dissector_learned.yaml: its task_params set the servo tolerance that
+    the learned tip's jitter allows (0.5 px); the calibration still lands within the target."""
+    pytest.importorskip("torch")
+    rig = DEFAULT_RIG.parent / "dissector_learned.yaml"
+    run = calibrate_once(DEFAULT_TASK, rig, seed=3, speed_mm_s=2.0, out=tmp_path)
+    assert run.status == "succeeded", run.reason
+    task = yaml.safe_load(open(f"{run.run_dir}/task.yaml"))
+    assert task["params_from_rig"] == {"tolerance_px": 0.5}
+    for label, err in run.errors_mm.items():
+        dist = float(np.sqrt(np.nansum(np.square(err))))
+        print(f"\n{label}: error {dist * 1000:.1f} µm ({err})")
+        # seed 3 measured 49 / 30 / 54 µm; the learned tip's ~0.4 px bias is ~35 µm per view
+        assert dist < 0.08, (label, err)
 
 
 def test_table_reports_signed_axis_errors_and_distance():
