@@ -45,9 +45,10 @@ and taper) except the keypoint's own body — exact to the sampling step, so no 
 needed. `tip_shadow` is also invisible when the light path from the tip to the tray is blocked
 (the shadow then falls on the cone or blade) or the shadow point is off the tray.
 
-Images are stored full size (320×240 by default) in a compressed .npz; the crops that training
-uses are cut on the fly (see `uibvs_learned.model`): the coarse stage sees the whole image, the
-fine stage crops centred near each keypoint with a random offset, so one data set serves both.
+Images are stored full size (320×240 by default; `--size 640x480` trains a 640×480 model) in a
+compressed .npz; the crops that training uses are cut on the fly (see `uibvs_learned.model`): the
+coarse stage sees the whole image, the fine stage crops centred near each keypoint with a random
+offset, so one data set serves both.
 """
 from __future__ import annotations
 
@@ -682,8 +683,9 @@ _UP = np.array([0.0, 0.0, 1.0])
 @dataclass(frozen=True)
 class ScrewcellRecipe:
     """Scene randomisation of the screw cell (mm, degrees). `nominal()`: the rig's cell as shipped at
-    60, 90 or 120 degrees between the cameras, seen at 640x480 and resized to the work size; only the
-    arm (and the screws' driving depth) change, as in a servo run."""
+    60, 90 or 120 degrees between the cameras, seen at 640x480 (and area-resized to the image size if
+    that is smaller, see `hires_max_width`); only the arm (and the screws' driving depth) change, as
+    in a servo run."""
 
     camera_angle_deg: tuple[float, float] = (30.0, 150.0)     # per layout: angle between the optical axes
     camera_angle_choices: tuple[float, ...] = ()              # if given: one of these instead
@@ -712,7 +714,10 @@ class ScrewcellRecipe:
     aligned_distance_mm: tuple[float, float] = (0.0, 10.0)    # tip on the screw axis, this far above the head
     aligned_error_deg: float = 4.0           # tool axis within this of the screw axis
     away_height_mm: tuple[float, float] = (250.0, 450.0)      # "away": tip this high above the platform
-    hires_prob: float = 0.3                  # per state: both views rendered at 2x and area-averaged down
+    hires_prob: float = 0.3                  # per state: both views rendered at 2x and area-averaged down ...
+    hires_max_width: int = 640               # ... if 2x is at most this wide: 2x stands for the rig's 640x480
+                                             # cameras seen at a smaller work size; a 640x480 data set is
+                                             # rendered at 1x, as the rig renders (supersample 1)
     states_per_layout: int = 8
 
     @classmethod
@@ -1059,8 +1064,9 @@ class ScrewcellAdapter:
             world_pts[f"{name}_shank"] = s.shank_mm
             own[f"{name}_head"] = (f"{name}_head",)
             own[f"{name}_shank"] = (f"{name}_shank", "platform")
-        f = 2 if rng.random() < r.hires_prob else 1
+        hires = rng.random() < r.hires_prob
         W, H = self.image_size
+        f = 2 if hires and 2 * W <= r.hires_max_width else 1
         cams = self._cameras(rng, (W * f, H * f))
         P = np.array([world_pts[k] for k in self.keypoints])
         out = []

@@ -3,7 +3,7 @@ per keypoint, and the weight-file format.
 
 Why two stages: sub-pixel accuracy needs full-resolution pixels, but a full-resolution network
 over the whole 320×240 image costs ~20× a crop, far too slow to train on two CPU cores in
-minutes. So `coarse` sees the image at half resolution (160×120) with a receptive field larger
+minutes. So `coarse` sees the image at 160×120 (half resolution) with a receptive field larger
 than the image and puts each keypoint within a few pixels (heatmap stride 8 px); `fine` sees a
 96×96 full-resolution crop centred on that estimate and refines it (heatmap stride 2 px). 96 px
 covers the blade's ends (the top edge's middle is defined by both) with room for the coarse
@@ -28,16 +28,29 @@ net reads them in the 96×96 crop centred there. Their meaning is "the instance 
 (the first windowed keypoint, `screw_head`) is nearest the crop centre"; the other windowed
 keypoints (`screw_shank`) belong to that instance. Training (train.py) shows the fine net crops
 centred on an instance's anchor plus an offset of up to `window_radius_px` (28 px at 320×240, 7 %
-of the diagonal) but never more than `window_sep_frac` (40 %) of the distance to another
-instance's anchor, so the target is always clearly the nearest one; crops with no anchor within
-the radius + 12 px teach "not here" (in between: not scored). The window is then re-centred on the found anchor (`window_passes`,
-3), which keeps the same instance nearest; a pass whose anchor is not found keeps the previous
-centre. Confidence is the minimum over the passes. So `near` must be within the radius of the
-head and nearer to it than 40 % of the way to any other screw's head — true of the rig's `near`
-fractions (rounded to 0.01) and screws 40–70 px apart. Why not the alternatives: one channel per
-screw would tie the model to one layout and view (which screw is which is the operator's choice,
-not something in the image); several peaks per channel (heatmap maxima) lose the soft-argmax's
-sub-pixel accuracy and still need `near` to name the screw.
+of the diagonal; 36 px at 640×480, where the head must stay well inside the 96 px crop) but never
+more than `window_sep_frac` (40 %) of the distance to another instance's anchor, so the target is
+always clearly the nearest one; crops with no anchor within the radius + `window_absent_px` (12 px
+at 320×240) teach "not here" (in between: not scored). The window is then re-centred on the found
+anchor (`window_passes`, 3), which keeps the same instance nearest; a pass whose anchor is not
+found keeps the previous centre. Confidence is the minimum over the passes (for the keypoints
+other than the anchor, over the re-centred passes only: in the first crop, centred on `near`, they
+may lie beyond its edge). So `near` must be within the radius of the head and nearer to it than
+40 % of the way to any other screw's head — true of the rig's `near` fractions (rounded to 0.01)
+and screws 40–70 px apart at 320×240. Why not the alternatives: one channel per screw would tie
+the model to one layout and view (which screw is which is the operator's choice, not something in
+the image); several peaks per channel (heatmap maxima) lose the soft-argmax's sub-pixel accuracy
+and still need `near` to name the screw.
+
+Work size (`ModelConfig.work_size`, `coarse_downsample`). Each model works at one image size, the
+size of the data it was trained on: frames of another size are resized to it and the points
+mapped back. The coarse net always sees 160×120 (320×240 / 2, 640×480 / 4): its cost and reach
+stay those above, and its error in work px doubles at 640×480, which the fine stage absorbs. The
+fine crop stays 96×96 work px, so at 640×480 it reads full-resolution pixels of the camera (a
+320×240 model reads a 640×480 frame area-resized by 2, which doubles its errors in the frame's
+pixels) but covers half the scene extent; pixel-valued settings (the trained window reach, crop
+jitters) are therefore per model, in its work px. The shipped dissector model is 320×240
+(weight files without these fields load as 320×240 / 2).
 
 Weight files (`save_weights` / `load_weights`) are `torch.save` dictionaries loaded with
 `weights_only=True` (no code runs on load), parameters stored as float16 (half the size; the
@@ -57,10 +70,11 @@ import torch.nn as nn
 import torch.nn.functional as F
 
 FORMAT = "uibvs_learned.keypoints/1"
-WORK_SIZE = (320, 240)          # (width, height) the model works at; other frames are resized
-COARSE_DOWNSAMPLE = 2           # coarse input = work image / 2 (160×120)
-CROP_SIZE = 96                  # fine crop, full resolution
-CROP_JITTER_PX = 14.0           # fine training: crop centre = truth + uniform offset in ±this (px)
+WORK_SIZE = (320, 240)          # default (width, height) a model works at (ModelConfig.work_size)
+COARSE_DOWNSAMPLE = 2           # default coarse input = work image / 2 (ModelConfig.coarse_downsample)
+COARSE_WIDTH = WORK_SIZE[0] // COARSE_DOWNSAMPLE    # the coarse net always sees 160 px wide (160×120)
+CROP_SIZE = 96                  # fine crop, full resolution (work px), at every work size
+CROP_JITTER_PX = 14.0           # fine training at 320×240: crop centre = truth + uniform offset in ±this (px)
 PAD_VALUE = 128                 # crops beyond the image are filled with mid grey (0 after normalising)
 
 
@@ -144,9 +158,20 @@ def downsample(images_u8: np.ndarray, factor: int = COARSE_DOWNSAMPLE) -> np.nda
     B, H, W, C = images_u8.shape
     h, w = H // factor, W // factor
     out = np.empty((B, h, w, C), np.uint8)
+    n = np.float32(factor * factor)
     for s in range(0, B, 256):                  # in chunks: a float copy of a whole data set is GBs
-        x = images_u8[s:s + 256, :h * factor, :w * factor].reshape(-1, h, factor, w, factor, C)
-        out[s:s + 256] = np.rint(x.mean(axis=(2, 4), dtype=np.float32))
+        x = images_u8[s:s + 256, :h * factor, :w * factor]
+        # integer sums of rows, then of columns (exact; several times faster than a mean over reshaped
+        # axes, which matters at /4), then the float32 mean rounded: the bits of rint(mean(float32))
+        rows = x.reshape(len(x), h, factor, w * factor * C)
+        acc = rows[:, :, 0].astype(np.uint16)
+        for i in range(1, factor):
+            acc += rows[:, :, i]
+        cols = acc.reshape(len(x), h, w, factor, C)
+        tot = cols[:, :, :, 0].copy()
+        for j in range(1, factor):
+            tot += cols[:, :, :, j]
+        out[s:s + 256] = np.rint(tot.astype(np.float32) / n)
     return out
 
 
@@ -180,10 +205,20 @@ def cut_crops(images_u8: np.ndarray, image_index: np.ndarray, origins: np.ndarra
     return out
 
 
-def to_work_size(images: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
-    """Stack frames as (B, 240, 320, 3) uint8 RGB (resized when needed) and the (B, 2) scale
-    (original px per work px) that maps work pixels back: u = (u_work + 0.5)·s − 0.5."""
-    W, H = WORK_SIZE
+def coarse_downsample_for(work_size: Sequence[int]) -> int:
+    """The integer factor that takes a work image to the coarse net's 160 px width (2 at 320×240,
+    4 at 640×480); ValueError for widths that are not a multiple of 160."""
+    W, H = int(work_size[0]), int(work_size[1])
+    if W < COARSE_WIDTH or W % COARSE_WIDTH or H % (W // COARSE_WIDTH):
+        raise ValueError(f"work size {W}x{H}: the width must be a multiple of {COARSE_WIDTH} (the coarse net's "
+                         f"input width) and the height divisible by width/{COARSE_WIDTH}")
+    return W // COARSE_WIDTH
+
+
+def to_work_size(images: Sequence[np.ndarray], work_size: Sequence[int] = WORK_SIZE) -> tuple[np.ndarray, np.ndarray]:
+    """Stack frames as (B, H, W, 3) uint8 RGB at `work_size` (W, H) (resized when needed) and the
+    (B, 2) scale (original px per work px) that maps work pixels back: u = (u_work + 0.5)·s − 0.5."""
+    W, H = int(work_size[0]), int(work_size[1])
     out = np.empty((len(images), H, W, 3), np.uint8)
     scale = np.ones((len(images), 2))
     for i, img in enumerate(images):
@@ -211,11 +246,24 @@ class ModelConfig:
     window_passes: int = 3
     window_radius_px: float = 28.0      # trained reach from the window centre to the anchor (work px)
     window_sep_frac: float = 0.4        # ... and at most this fraction of the way to another instance
+    work_size: tuple[int, int] = WORK_SIZE          # (W, H) frames are resized to; that of the training data
+    coarse_downsample: int = COARSE_DOWNSAMPLE      # coarse input = work_size / this (always 160×120)
 
     def __post_init__(self):
         bad = [k for k in self.windowed if k not in self.keypoints]
         if bad:
             raise ValueError(f"windowed keypoints {bad} are not keypoints of the model ({list(self.keypoints)})")
+        self.work_size = (int(self.work_size[0]), int(self.work_size[1]))
+        self.coarse_downsample = int(self.coarse_downsample)
+        if self.coarse_downsample < 1 or self.work_size[0] % self.coarse_downsample \
+                or self.work_size[1] % self.coarse_downsample:
+            raise ValueError(f"coarse_downsample {self.coarse_downsample} does not divide the work size "
+                             f"{self.work_size[0]}x{self.work_size[1]}")
+
+    @property
+    def coarse_size(self) -> tuple[int, int]:
+        """(W, H) of the coarse net's input."""
+        return self.work_size[0] // self.coarse_downsample, self.work_size[1] // self.coarse_downsample
 
     @property
     def global_keypoints(self) -> tuple[str, ...]:
@@ -226,6 +274,7 @@ class ModelConfig:
         d = asdict(self)
         d["keypoints"] = list(self.keypoints)
         d["windowed"] = list(self.windowed)
+        d["work_size"] = list(self.work_size)
         return d
 
     @classmethod
@@ -233,7 +282,10 @@ class ModelConfig:
         return cls(tuple(d["keypoints"]), NetConfig(tuple(d["coarse"]["widths"]), int(d["coarse"]["out_stride"])),
                    NetConfig(tuple(d["fine"]["widths"]), int(d["fine"]["out_stride"])), int(d.get("refine_passes", 2)),
                    tuple(d.get("windowed", ())), int(d.get("window_passes", 3)),
-                   float(d.get("window_radius_px", 28.0)), float(d.get("window_sep_frac", 0.4)))
+                   float(d.get("window_radius_px", 28.0)), float(d.get("window_sep_frac", 0.4)),
+                   # files written before work sizes were per model are 320×240 models
+                   tuple(int(v) for v in d.get("work_size", WORK_SIZE)),
+                   int(d.get("coarse_downsample", COARSE_DOWNSAMPLE)))
 
 
 @dataclass
@@ -261,7 +313,8 @@ class WindowResult:
 
 
 class KeypointModel(nn.Module):
-    """Coarse (whole image, /2) and fine (96×96 crop) heatmap networks for K keypoints."""
+    """Coarse (whole image at 160×120) and fine (96×96 crop) heatmap networks for K keypoints,
+    at the work size of `config`."""
 
     def __init__(self, config: ModelConfig):
         super().__init__()
@@ -278,13 +331,21 @@ class KeypointModel(nn.Module):
     @property
     def coarse_stride_px(self) -> int:
         """Heatmap cell size of the coarse stage in work pixels."""
-        return self.config.coarse.out_stride * COARSE_DOWNSAMPLE
+        return self.config.coarse.out_stride * self.config.coarse_downsample
+
+    @property
+    def work_size(self) -> tuple[int, int]:
+        return self.config.work_size
+
+    def _clip(self, pts: np.ndarray) -> np.ndarray:
+        W, H = self.config.work_size
+        return np.clip(pts, [0, 0], [W - 1, H - 1])
 
     def coarse_forward(self, small_u8: np.ndarray):
         """Downsampled images (B, 120, 160, 3) → points in work px (B, K, 2), presence logits, log-probs."""
         logits, pres = self.coarse(normalise(small_u8).to(self.device))
         pts, logp = soft_argmax(logits, self.config.coarse.out_stride)
-        f = COARSE_DOWNSAMPLE
+        f = self.config.coarse_downsample
         return pts * f + 0.5 * (f - 1), pres, logp
 
     def fine_forward(self, crops_u8: np.ndarray):
@@ -321,9 +382,9 @@ class KeypointModel(nn.Module):
         fine crops. Windowed keypoints (`detect_windows`) come out as NaN with confidence 0."""
         t0 = time.perf_counter()
         self.eval()
-        work, scale = to_work_size(images)
+        work, scale = to_work_size(images, self.config.work_size)
         B, K = len(work), len(self.keypoints)
-        cpts, cpres, _ = self.coarse_forward(downsample(work))
+        cpts, cpres, _ = self.coarse_forward(downsample(work, self.config.coarse_downsample))
         cpts = cpts.cpu().numpy().astype(np.float64)
         c_conf = torch.sigmoid(cpres).cpu().numpy().astype(np.float64)
         pts = cpts.copy()
@@ -335,7 +396,7 @@ class KeypointModel(nn.Module):
         passes = self.config.refine_passes if refine_passes is None else int(refine_passes)
         for i in range(max(passes, 0) if G else 0):
             centres = pts[:, glob].reshape(B * G, 2)
-            centres = np.clip(np.nan_to_num(centres), [0, 0], [WORK_SIZE[0] - 1, WORK_SIZE[1] - 1])
+            centres = self._clip(np.nan_to_num(centres))
             fp, fpres = self.fine_points(work, idx_img, centres, views if i == passes - 1 else 1)
             sel = np.arange(B * G)
             pts[:, glob] = fp[sel, idx_kp].reshape(B, G, 2)
@@ -366,9 +427,9 @@ class KeypointModel(nn.Module):
         N, Kw = len(idx), len(win)
         if N == 0:
             return WindowResult(np.zeros((0, Kw, 2)), np.zeros((0, Kw)), np.zeros((0, 2)), self.config.windowed)
-        work, scale = to_work_size(images)
+        work, scale = to_work_size(images, self.config.work_size)
         s = scale[idx]
-        start = np.clip((c + 0.5) / s - 0.5, [0, 0], [WORK_SIZE[0] - 1, WORK_SIZE[1] - 1])
+        start = self._clip((c + 0.5) / s - 0.5)
         centre = start.copy()
         conf = np.ones((N, Kw))
         pts = np.full((N, Kw, 2), np.nan)
@@ -378,11 +439,17 @@ class KeypointModel(nn.Module):
         for i in range(n_pass):
             fp, fpres = self.fine_points(work, idx, centre, views if i == n_pass - 1 else 1)
             pts = fp[:, win]
-            conf = np.minimum(conf, _sigmoid(fpres[:, win]))
+            pc = _sigmoid(fpres[:, win])
+            if i == 0 and n_pass > 1:
+                # the first crop is centred on `near`, up to the reach from the anchor: the other
+                # windowed keypoints may lie beyond its edge there (a shank 24 px past a head 36 px
+                # off-centre at 640x480), so only the anchor's first-pass confidence counts
+                pc[:, 1:] = 1.0
+            conf = np.minimum(conf, pc)
             p_anchor = _sigmoid(fpres[:, win[0]])
             ok = (p_anchor >= anchor_threshold) & (np.linalg.norm(pts[:, 0] - start, axis=1) <= reach)
             last = centre
-            centre = np.where(ok[:, None], np.clip(pts[:, 0], [0, 0], [WORK_SIZE[0] - 1, WORK_SIZE[1] - 1]), centre)
+            centre = np.where(ok[:, None], self._clip(pts[:, 0]), centre)
         out = (pts + 0.5) * s[:, None, :] - 0.5
         return WindowResult(out, conf, (last + 0.5) * s - 0.5, self.config.windowed, time.perf_counter() - t0)
 
@@ -441,4 +508,5 @@ def load_weights(path: str | Path, device: str = "cpu") -> KeypointModel:
 __all__ = ["KeypointModel", "ModelConfig", "NetConfig", "HeatmapNet", "KeypointResult", "WindowResult",
            "WeightsError",
            "soft_argmax", "save_weights", "load_weights", "cut_crops", "crop_origins", "downsample",
-           "to_work_size", "normalise", "WORK_SIZE", "CROP_SIZE", "CROP_JITTER_PX", "COARSE_DOWNSAMPLE"]
+           "to_work_size", "coarse_downsample_for", "normalise", "WORK_SIZE", "CROP_SIZE", "CROP_JITTER_PX",
+           "COARSE_DOWNSAMPLE", "COARSE_WIDTH"]

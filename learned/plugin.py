@@ -16,8 +16,10 @@ of one says which screw it means as the OpenCV screw detectors do (plugins/visio
 `near`, per camera, the approximate image position of the screw's head as fractions of the image
 width and height. The model reads head and shank in a window centred there, for the screw whose
 head is nearest; the head must come out within `max_offset_frac` of the image diagonal of `near`
-(default: the reach the model was trained for plus 25 %, ~9 %), else "not found". `screwN_head`
-and `screwN_axis` detectors with the same `near` share one window per frame.
+(default: the reach the model was trained for plus 25 %, as a fraction of its work size's diagonal:
+~9 % for a 320x240 model, ~6 % for a 640x480 one, whose 96 px window covers half as much of the
+scene), else "not found". `screwN_head` and `screwN_axis` detectors with the same `near` share one
+window per frame.
 
 `learned_axis` reports two keypoints as an image axis — points [from, to], angle atan2(dv, du)
 from `from_keypoint` to `to_keypoint` (default screw_shank → screw_head: the convention of
@@ -186,8 +188,8 @@ class _Window:
                 raise ValueError(f"near.{cam}: expected fractions of the image size in 0..1, got [{fu}, {fv}]")
         self.near = {k: (float(v[0]), float(v[1])) for k, v in near.items()}
         if max_offset_frac is None and self.active:
-            from .model import WORK_SIZE
-            max_offset_frac = _MAX_OFFSET_SLACK * model.config.window_radius_px / float(np.hypot(*WORK_SIZE))
+            max_offset_frac = (_MAX_OFFSET_SLACK * model.config.window_radius_px
+                               / float(np.hypot(*model.config.work_size)))
         self.max_offset_frac = max_offset_frac
         self.index = [win.index(k) for k in keypoints] if self.active else []
         self.anchor = win[0] if win else None
@@ -245,7 +247,8 @@ class _ModelParams(BaseModel):
                                           "the height]; the screw whose head is nearest to it is reported")
     max_offset_frac: float | None = Field(None, gt=0.0, le=1.5, description="with `near`: the head found must be "
                                           "within this fraction of the image diagonal of it; None = the reach the "
-                                          "model was trained for plus 25 % (~0.09)")
+                                          "model was trained for plus 25 % (~0.09 at 320x240, ~0.056 for the 640x480 "
+                                          "screw-cell model)")
     window_passes: int | None = Field(None, ge=1, le=6, description="windowed keypoints: crops re-centred on the "
                                                                     "head found; None = the model's (3)")
     views: int = Field(1, ge=1, le=9, description="fine-stage views averaged (median) in the last pass: crops "

@@ -30,9 +30,21 @@ between (see `uibvs_learned.model`). Held-out windows are centred on each screw 
 plus a random offset over the whole trained reach; the `axes` of the data set (screw_axis:
 screw_shank -> screw_head) are scored as image-angle errors in degrees.
 
-    python -m uibvs_learned.data --scene screwcell --n 6000 --out runs/learned_screwcell/train.npz
-    python -m uibvs_learned.train --data runs/learned_screwcell/train.npz --test ... \\
+    python -m uibvs_learned.data --scene screwcell --size 640x480 --n 4800 --out runs/learned_screwcell640/train.npz
+    python -m uibvs_learned.train --data runs/learned_screwcell640/train.npz --test ... \\
         --keypoints tool_tip,screw_head,screw_shank --out learned/weights/screwcell_keypoints.pt
+
+Work size. A model works at the image size of its training data (`ModelConfig.work_size`; a set
+rendered with `--size 640x480` trains a 640x480 model, coarse_downsample = width / 160). Pixel
+settings of `TrainConfig` left at None are derived from it (`TrainConfig.for_work_size`), from
+values chosen at 320x240 and scaled by s = width / 320 where what they measure scales with the
+image: the fine crops' jitter (14 px, 4 px re-centred: the coarse net sees 160x120 at every size,
+so its error in work px grows with s). The fine crop stays 96x96 work px (half the scene extent at
+640x480), so the windowed reach does not scale freely: min(28 s, 36) px, which keeps a head
+>= 12 px inside the crop (the shank is 10-24 px from the head at 640x480; the re-centred passes
+bring it in), and the unscored band beyond it keeps its 12/28 ratio to the reach (15.4 px at
+640x480: "absent" = no head within ~the crop's half width). `crop_border_px` (4) stays: it is about
+the fine net's view of its own 96 px crop, which does not change.
 """
 from __future__ import annotations
 
@@ -51,8 +63,9 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
+from . import resolve_weights
 from .data import KeypointDataset
-from .model import (COARSE_DOWNSAMPLE, CROP_JITTER_PX, CROP_SIZE, WORK_SIZE, KeypointModel, ModelConfig,
+from .model import (CROP_JITTER_PX, CROP_SIZE, WORK_SIZE, KeypointModel, ModelConfig, coarse_downsample_for,
                     count_parameters, crop_origins, cut_crops, downsample, load_weights, save_weights)
 
 
@@ -76,7 +89,8 @@ LIMITS = ("Trained on renders of the EXP-1 dissector scene only (pybullet TinyRe
           "visible end of the shaft. A keypoint whose defining parts leave the image (blade end, forceps "
           "taper) is meant to be not found. A few gross outliers remain on the randomised set (max column): "
           "backgrounds of the blade's own hue.")
-TARGET_MEDIAN_PX = 1.0        # issue #6: held-out median and 95th percentile at 320x240
+TARGET_MEDIAN_PX = 1.0        # issue #6: held-out median and 95th percentile (px of the held-out frames;
+                              # set at 320x240, so twice as strict for a model evaluated at 640x480)
 TARGET_P95_PX = 3.0
 
 
@@ -95,22 +109,45 @@ class TrainConfig:
     w_point: float = 1.0
     w_heatmap: float = 1.0
     w_presence: float = 1.0
-    crop_jitter_px: float = CROP_JITTER_PX
-    recentred_jitter_px: float = 4.0
+    # pixel settings in work px; None = derived from the work size (`for_work_size`, module docstring)
+    crop_jitter_px: float | None = None         # 14 px at 320x240 (CROP_JITTER_PX) x width/320
+    recentred_jitter_px: float | None = None    # 4 px at 320x240 x width/320
     fine_centred_frac: float = 0.72     # crops centred near a visible keypoint
     fine_hidden_frac: float = 0.10      # ... near a hidden (occluded) keypoint's projection
     crop_border_px: float = 4.0         # a keypoint closer than this to the crop edge is not scored
     flip_prob: float = 0.5
     threads: int | None = None          # torch CPU threads; 0 = pick 1 or all cores by timing, repeatedly
     fine_window_frac: float = 0.5       # windowed models: fine crops centred near an instance's anchor
-    window_radius_px: float = 28.0      # ... up to this far (work px), the reach `near` may be off by
+    window_radius_px: float | None = None   # ... up to this far (work px), the reach `near` may be off by;
+                                            # min(28 x width/320, 36): 28 at 320x240, 36 at 640x480
     window_sep_frac: float = 0.4        # ... and at most this fraction of the way to another instance
-    window_absent_px: float = 12.0      # no anchor within reach + this = "absent" for the windowed channels
+    window_absent_px: float | None = None   # no anchor within reach + this = "absent" for the windowed
+                                            # channels; reach x 12/28 (12 px at 320x240)
 
     def to_dict(self) -> dict:
         d = asdict(self)
         d["keypoints"] = list(self.keypoints)
         return d
+
+    def for_work_size(self, work_size) -> "TrainConfig":
+        """This config with the pixel settings left at None filled in for a model working at
+        `work_size` (W, H); given values are kept (they are work px of that model)."""
+        from dataclasses import replace
+        s = float(work_size[0]) / REFERENCE_WIDTH
+        radius = self.window_radius_px
+        if radius is None:
+            radius = min(WINDOW_RADIUS_PX * s, WINDOW_RADIUS_MAX_PX)
+        return replace(self,
+                       crop_jitter_px=CROP_JITTER_PX * s if self.crop_jitter_px is None else self.crop_jitter_px,
+                       recentred_jitter_px=4.0 * s if self.recentred_jitter_px is None else self.recentred_jitter_px,
+                       window_radius_px=float(radius),
+                       window_absent_px=(radius * 12.0 / WINDOW_RADIUS_PX if self.window_absent_px is None
+                                         else self.window_absent_px))
+
+
+REFERENCE_WIDTH = 320           # the pixel defaults of TrainConfig are chosen at 320x240
+WINDOW_RADIUS_PX = 28.0         # windowed reach at 320x240 (7 % of the diagonal)
+WINDOW_RADIUS_MAX_PX = 0.375 * CROP_SIZE    # 36: a head this far from the crop centre is 12 px inside the crop
 
 
 def _lr(step: int, total: int, cfg: TrainConfig) -> float:
@@ -154,10 +191,20 @@ def _stage_loss(pts, pres, logp, target, visible, score_mask, stride: int, cfg: 
 class Batches:
     """Training batches for both stages from a data set at the model's work size.
 
-    Keypoints of `cfg.keypoints` that the data set has by name are global; names in the data set's
-    `instances` meta (screw_head -> screw1_head, screw2_head, ...) are windowed (module docstring)."""
+    The work size is the data set's image size (`work_size`, if given, must be it); `cfg`'s pixel
+    settings left at None are filled in for it (`self.cfg`). Keypoints of `cfg.keypoints` that the
+    data set has by name are global; names in the data set's `instances` meta (screw_head ->
+    screw1_head, screw2_head, ...) are windowed (module docstring)."""
 
-    def __init__(self, ds: KeypointDataset, cfg: TrainConfig, rng: np.random.Generator):
+    def __init__(self, ds: KeypointDataset, cfg: TrainConfig, rng: np.random.Generator,
+                 work_size: tuple[int, int] | None = None):
+        H, W = ds.images.shape[1:3]
+        if work_size is not None and (W, H) != tuple(work_size):
+            raise ValueError(f"data set images are {W}x{H}; the model works at {work_size[0]}x{work_size[1]} "
+                             "(render the data at that size)")
+        self.work_size = (int(W), int(H))
+        self.coarse_downsample = coarse_downsample_for(self.work_size)
+        cfg = cfg.for_work_size(self.work_size)
         self.cfg, self.rng = cfg, rng
         inst = dict(ds.meta.get("instances") or {})
         self.windowed = tuple(k for k in cfg.keypoints if k not in ds.names and k in inst)
@@ -166,12 +213,8 @@ class Batches:
         if missing:
             raise ValueError(f"keypoints {missing} not in the data set (it has {list(ds.names)}"
                              + (f" and instances of {list(inst)})" if inst else ")"))
-        H, W = ds.images.shape[1:3]
-        if (W, H) != WORK_SIZE:
-            raise ValueError(f"data set images are {W}x{H}; the model works at {WORK_SIZE[0]}x{WORK_SIZE[1]} "
-                             "(render the data at that size)")
         self.images = ds.images
-        self.small = downsample(ds.images)
+        self.small = downsample(ds.images, self.coarse_downsample)
         N, K = len(ds), len(cfg.keypoints)
         self.N, self.K = N, K
         self.kp = np.full((N, K, 2), np.nan)
@@ -203,7 +246,7 @@ class Batches:
             D = np.where(np.isfinite(D), D, np.inf)
             self.inst_reach = np.minimum(cfg.window_radius_px, cfg.window_sep_frac * D.min(axis=2))   # (N, I)
             a_in = np.isfinite(A).all(-1) & (A[..., 0] >= 0) & (A[..., 0] <= W - 1) & (A[..., 1] >= 0) \
-                & (A[..., 1] <= H - 1) & (self.inst_reach >= 2.0)
+                & (A[..., 1] <= H - 1) & (self.inst_reach >= 2.0 * W / REFERENCE_WIDTH)
             self.win_pos = np.argwhere(a_in)
         if not len(self.pos) and not len(self.win_pos):
             raise ValueError("the data set has no visible keypoint of " + ", ".join(cfg.keypoints))
@@ -214,7 +257,7 @@ class Batches:
         kp = self.kp[i].copy()
         flip = self.rng.random(n) < self.cfg.flip_prob
         img[flip] = img[flip, :, ::-1]
-        kp[flip, :, 0] = (WORK_SIZE[0] - 1) - kp[flip, :, 0]
+        kp[flip, :, 0] = (self.work_size[0] - 1) - kp[flip, :, 0]
         vis = torch.from_numpy(self.vis[i])
         score = torch.ones_like(vis)
         score[:, torch.from_numpy(self.win_idx)] = False          # the coarse stage does not see windowed ones
@@ -263,7 +306,7 @@ class Batches:
             centres[n_c:n_c + n_h] = self.kp[j[:, 0], j[:, 1]] + rng.uniform(-1, 1, (n_h, 2)) * cfg.crop_jitter_px
         s = n_c + n_h
         img_idx[s:s + n_r] = rng.integers(0, self.N, n_r)
-        centres[s:s + n_r] = rng.uniform([0, 0], [WORK_SIZE[0] - 1, WORK_SIZE[1] - 1], (n_r, 2))
+        centres[s:s + n_r] = rng.uniform([0, 0], [self.work_size[0] - 1, self.work_size[1] - 1], (n_r, 2))
         if n_w:
             j = self.win_pos[rng.integers(0, len(self.win_pos), n_w)]
             reach = self.inst_reach[j[:, 0], j[:, 1]]
@@ -419,15 +462,19 @@ def train_stage(model: KeypointModel, stage: str, batches: Batches, steps: int, 
 
 def train(ds: KeypointDataset, cfg: TrainConfig, checkpoint: Path | None = None, checkpoint_every: int = 200,
           resume: bool = False, progress: bool = True, model_config: ModelConfig | None = None):
-    """Train both stages; returns (model, report)."""
+    """Train both stages; returns (model, report). The model works at the data set's image size;
+    `cfg`'s pixel settings left at None are filled in for it (`TrainConfig.for_work_size`)."""
     if cfg.threads:
         torch.set_num_threads(int(cfg.threads))
     torch.manual_seed(cfg.seed)
     rng = np.random.default_rng([cfg.seed, 0x7EA1])
-    batches = Batches(ds, cfg, rng)
+    batches = Batches(ds, cfg, rng, model_config.work_size if model_config is not None else None)
+    cfg = batches.cfg
     model = KeypointModel(model_config or ModelConfig(tuple(cfg.keypoints), windowed=batches.windowed,
                                                       window_radius_px=cfg.window_radius_px,
-                                                      window_sep_frac=cfg.window_sep_frac))
+                                                      window_sep_frac=cfg.window_sep_frac,
+                                                      work_size=batches.work_size,
+                                                      coarse_downsample=batches.coarse_downsample))
     start = {"coarse": 0, "fine": 0}
     opt_state, history = {"coarse": None, "fine": None}, []
     if resume and checkpoint is not None and checkpoint.is_file():
@@ -503,10 +550,13 @@ def _axis_figures(pts, truth, vis, found, names, axes: dict) -> dict:
     return out
 
 
-def window_set(model: KeypointModel, ds: KeypointDataset, seed: int = 0):
+def window_set(model: KeypointModel, ds: KeypointDataset, seed: int = 0, radius_px: float | None = None):
     """Held-out windows: one per (image, instance) whose anchor projects into the image, centred on
-    the anchor plus a random offset anywhere in the trained reach (uniform over the disc).
-    Returns (image index, centres, truth (Nw, Kw, 2), visible (Nw, Kw))."""
+    the anchor plus a random offset anywhere in the trained reach (uniform over the disc), in the
+    data set's pixels (the model's `window_radius_px` is in its work px: scaled by the images'
+    width / the work width). `radius_px` (data set px) replaces the reach, e.g. to score models of
+    different work sizes on the same windows. Returns (image index, centres, truth (Nw, Kw, 2),
+    visible (Nw, Kw))."""
     inst = dict(ds.meta.get("instances") or {})
     win = model.config.windowed
     missing = [k for k in win if k not in inst]
@@ -520,8 +570,10 @@ def window_set(model: KeypointModel, ds: KeypointDataset, seed: int = 0):
     D = np.linalg.norm(A[:, :, None] - A[:, None, :], axis=-1)
     D[:, np.arange(I), np.arange(I)] = np.inf
     D = np.where(np.isfinite(D), D, np.inf)
-    reach = np.minimum(model.config.window_radius_px, model.config.window_sep_frac * D.min(axis=2))
     H, W = ds.images.shape[1:3]
+    if radius_px is None:
+        radius_px = model.config.window_radius_px * W / model.config.work_size[0]
+    reach = np.minimum(radius_px, model.config.window_sep_frac * D.min(axis=2))
     ok = np.isfinite(A).all(-1) & (A[..., 0] >= 0) & (A[..., 0] <= W - 1) & (A[..., 1] >= 0) & (A[..., 1] <= H - 1)
     j = np.argwhere(ok)
     rng = np.random.default_rng([seed, 0x3E1D])
@@ -532,11 +584,14 @@ def window_set(model: KeypointModel, ds: KeypointDataset, seed: int = 0):
 
 
 def evaluate(model: KeypointModel, ds: KeypointDataset, threshold: float = 0.5, batch: int = 32,
-             timing_frames: int = 40) -> dict:
-    """Held-out figures per keypoint (windowed ones over the `window_set` windows), image-axis
-    angle errors, and inference time per frame and per frame pair (ms)."""
+             timing_frames: int = 40, window_radius_px: float | None = None) -> dict:
+    """Held-out figures per keypoint (windowed ones over the `window_set` windows, `window_radius_px`
+    its reach in the data set's px), image-axis angle errors, and inference time per frame and per
+    frame pair (ms). Errors are in the data set's pixels (frames of another size than the model's
+    are resized by `detect` and the points mapped back)."""
     glob = model.config.global_keypoints
-    out = {"images": len(ds), "threshold": threshold, "keypoints": {},
+    H, W = ds.images.shape[1:3]
+    out = {"images": len(ds), "image_size": [int(W), int(H)], "threshold": threshold, "keypoints": {},
            "data": {k: ds.meta.get(k) for k in ("recipe_name", "seed", "scene_file_sha256")}}
     gds = ds.select(glob) if glob else None
     gi = [model.keypoints.index(k) for k in glob]
@@ -556,7 +611,9 @@ def evaluate(model: KeypointModel, ds: KeypointDataset, threshold: float = 0.5, 
     else:
         axes = {}
     if model.config.windowed:
-        idx, centres, truth, vis = window_set(model, ds)
+        idx, centres, truth, vis = window_set(model, ds, radius_px=window_radius_px)
+        radius = window_radius_px if window_radius_px is not None else \
+            model.config.window_radius_px * W / model.config.work_size[0]
         wp, wc = np.full(truth.shape, np.nan), np.zeros(vis.shape)
         for s in range(0, len(ds), batch):
             sel = np.flatnonzero((idx >= s) & (idx < s + batch))
@@ -568,7 +625,8 @@ def evaluate(model: KeypointModel, ds: KeypointDataset, threshold: float = 0.5, 
         for k, name in enumerate(model.config.windowed):
             err = np.linalg.norm(wp[:, k] - truth[:, k], axis=-1)
             out["keypoints"][name] = _keypoint_stats(err, vis[:, k], found[:, k])
-        out["windows"] = {"n": int(len(idx)), "offset": f"uniform over a disc of radius min({model.config.window_radius_px:g} px, "
+        out["windows"] = {"n": int(len(idx)), "radius_px": round(float(radius), 3),
+                          "offset": f"uniform over a disc of radius min({radius:g} px, "
                           f"{model.config.window_sep_frac:g} x distance to the nearest other anchor)"}
         axes.update(_axis_figures(wp, truth, vis, found, list(model.config.windowed), ds.meta.get("axes") or {}))
     if axes:
@@ -645,19 +703,32 @@ def print_evaluation(name: str, ev: dict, stream=sys.stdout) -> None:
 
 
 # -- model card -------------------------------------------------------------------------------------
-def model_card(model: KeypointModel, cfg: TrainConfig, report: dict, data_meta: dict, evaluations: dict,
-               weights: Path, data_path: str | None) -> dict:
-    desc = ("Coarse-to-fine heatmap keypoint CNN (uibvs_learned.model): coarse net on the 160x120 "
-            "image, fine net on 96x96 full-resolution crops, soft-argmax sub-pixel points, presence "
-            "confidence per keypoint (min of both stages).")
+def _description(model: KeypointModel) -> str:
+    W, H = model.config.work_size
+    cw, ch = model.config.coarse_size
+    desc = (f"Coarse-to-fine heatmap keypoint CNN (uibvs_learned.model) working at {W}x{H} (other frame sizes are "
+            f"resized to it): coarse net on the {cw}x{ch} image, fine net on {CROP_SIZE}x{CROP_SIZE} "
+            "full-resolution crops, soft-argmax sub-pixel points, presence confidence per keypoint (min of both "
+            "stages).")
     win = list(model.config.windowed)
     if win:
         desc += (f" Windowed keypoints {', '.join(win)}: not found by the coarse stage but by the fine net in a crop "
                  f"centred on a given position (`near`), for the instance whose {win[0]} is nearest it; "
                  f"{model.config.window_passes} passes re-centred on the found {win[0]}, confidence the minimum over "
-                 "the passes.")
+                 f"the passes (for {', '.join(win[1:]) or 'the others'}: over the re-centred ones).")
+    return desc
+
+
+def model_card(model: KeypointModel, cfg: TrainConfig, report: dict, data_meta: dict, evaluations: dict,
+               weights: Path, data_path: str | None) -> dict:
+    W, H = model.config.work_size
+    cw, ch = model.config.coarse_size
+    desc = _description(model)
+    win = list(model.config.windowed)
     scene = data_meta.get("scene")
+    size = data_meta.get("image_size") or list(WORK_SIZE)
     regen = (f"python -m uibvs_learned.data{'' if scene in (None, 'dissector') else f' --scene {scene}'} "
+             f"{'' if tuple(size) == tuple(WORK_SIZE) else f'--size {size[0]}x{size[1]} '}"
              f"--n {data_meta.get('n')} --seed {data_meta.get('seed')} --recipe {data_meta.get('recipe_name')} --out FILE")
     card = {
         "model": weights.stem,
@@ -665,7 +736,8 @@ def model_card(model: KeypointModel, cfg: TrainConfig, report: dict, data_meta: 
         "keypoints": list(model.keypoints),
         "scene": data_meta.get("scene"),
         "scene_file_sha256": data_meta.get("scene_file_sha256"),
-        "input": {"work_size": list(WORK_SIZE), "coarse_downsample": COARSE_DOWNSAMPLE, "crop_size": CROP_SIZE,
+        "input": {"work_size": [W, H], "coarse_downsample": model.config.coarse_downsample,
+                  "coarse_size": [cw, ch], "crop_size": CROP_SIZE,
                   "other_sizes": "resized to the work size; points mapped back"},
         "parameters": {"coarse": count_parameters(model.coarse), "fine": count_parameters(model.fine)},
         "weights_file_bytes": weights.stat().st_size if weights.is_file() else None,
@@ -681,17 +753,45 @@ def model_card(model: KeypointModel, cfg: TrainConfig, report: dict, data_meta: 
                  "regenerate": regen},
         "held_out": evaluations,
         "targets": _targets(evaluations),
-        "limits": _limits(scene),
     }
+    windowed = ({"keypoints": win, "anchor": win[0], "radius_px": model.config.window_radius_px,
+                 "sep_frac": model.config.window_sep_frac, "passes": model.config.window_passes,
+                 "instances": data_meta.get("instances"), "axes": data_meta.get("axes")} if win else None)
+    card["limits"] = _limits({**card, "windowed": windowed})
     if win:
-        card["windowed"] = {"keypoints": win, "anchor": win[0], "radius_px": model.config.window_radius_px,
-                            "sep_frac": model.config.window_sep_frac, "passes": model.config.window_passes,
-                            "instances": data_meta.get("instances"), "axes": data_meta.get("axes")}
+        card["windowed"] = windowed
     return card
 
 
-def _limits(scene: str | None) -> str:
-    return LIMITS_SCREWCELL if scene == "screwcell" else LIMITS
+def _limits(card: dict) -> str:
+    """The card's limits text: the dissector's, or the screw cell's for the card's work size (at
+    320x240 the text written for the first model; otherwise with its reach and axis figures)."""
+    if card.get("scene") != "screwcell":
+        return LIMITS
+    W, H = (card.get("input") or {}).get("work_size") or WORK_SIZE
+    if (W, H) == tuple(WORK_SIZE):
+        return LIMITS_SCREWCELL
+    radius = (card.get("windowed") or {}).get("radius_px")
+    s = W / REFERENCE_WIDTH
+
+    def axis_median(kind: str) -> str:
+        vals = [ax["found"].get("median_deg") for ev in (card.get("held_out") or {}).values()
+                if (ev.get("data") or {}).get("recipe_name") == kind for ax in (ev.get("axes") or {}).values()]
+        vals = [v for v in vals if v is not None]
+        return f"{vals[0]:.1f} deg" if vals else "?"
+    return (f"Trained on renders of the EXP-2 screw cell only (pybullet TinyRenderer, no lens distortion, the scene "
+            f"file of the digest above, its three screws moved by up to 30 mm, tilted 0-25 deg, camera angle 30-150 "
+            f"deg), rendered at {W}x{H} (the rig's cameras); errors are against ideal projections of the geometric "
+            f"points, in {W}x{H} pixels (frames of another size are resized to it first and the points mapped back). "
+            f"The fine stage reads {CROP_SIZE}x{CROP_SIZE} crops of the full-resolution frame. screw_head and "
+            f"screw_shank are read in a {CROP_SIZE}x{CROP_SIZE} window around the rig's `near` position: the screw "
+            f"meant is the one whose head is nearest it, and `near` must be within {radius:g} px of that head "
+            f"({100 * radius / np.hypot(W, H):.1f} % of the diagonal: the head must stay well inside the crop) and "
+            f"nearer to it than 40 % of the way to any other head. The screw axis is a {5 * s:.0f}-{12 * s:.0f} px "
+            f"line at {W}x{H}, so its angle from two learned points carries their errors magnified (median "
+            f"{axis_median('nominal')} as the rig renders, {axis_median('randomised')} randomised, tails of several "
+            "degrees). Occlusion is learned only roughly: a head or shank point hidden behind the screwdriver is "
+            "often still reported (false positives column).")
 
 
 def card_markdown(card: dict) -> str:
@@ -706,11 +806,13 @@ def card_markdown(card: dict) -> str:
              f"- scene file sha256 {card.get('scene_file_sha256')}",
              f"- data: {card['data']['images']} images, seed {card['data']['seed']}, recipe "
              f"`{card['data']['recipe']}` — `{card['data']['regenerate']}`", "",
-             "## Held-out accuracy (px, at 320x240)", "",
+             f"## Held-out accuracy (px, at {_eval_sizes(card)})", "",
              f"Target (issue #6): median ≤ {card['targets']['median_px']} px and 95th percentile ≤ "
              f"{card['targets']['p95_px']} px over visible keypoints that are found. Visible = in the image, "
              "not occluded, and the parts defining it in view (see uibvs_learned.data). \"found\" = "
-             "confidence ≥ threshold; \"all visible\" ignores the confidence.", "",
+             "confidence ≥ threshold; \"all visible\" ignores the confidence."
+             + ("" if _eval_sizes(card) == "320x240" else " The target was set at 320x240: in the pixels of larger "
+                "frames it is stricter (twice at 640x480)."), "",
              "| test set | keypoint | visible | found | median | p95 | max | all visible median / p95 | false positives |",
              "|---|---|---|---|---|---|---|---|---|"]
     for tname, ev in card["held_out"].items():
@@ -758,6 +860,17 @@ def card_markdown(card: dict) -> str:
     return "\n".join(lines)
 
 
+def _eval_sizes(card: dict) -> str:
+    """The held-out frames' size(s) (evaluations before sizes were recorded: the work size)."""
+    work = (card.get("input") or {}).get("work_size") or WORK_SIZE
+    sizes = []
+    for ev in card["held_out"].values():
+        sz = "x".join(str(v) for v in (ev.get("image_size") or work))
+        if sz not in sizes:
+            sizes.append(sz)
+    return ", ".join(sizes) or "x".join(str(v) for v in work)
+
+
 def _targets(evaluations: dict) -> dict:
     return {"median_px": TARGET_MEDIAN_PX, "p95_px": TARGET_P95_PX,
             "met": {t: {k: bool(r["found"].get("median_px", 1e9) <= TARGET_MEDIAN_PX
@@ -765,16 +878,20 @@ def _targets(evaluations: dict) -> dict:
                         for k, r in ev["keypoints"].items()} for t, ev in evaluations.items()}}
 
 
-def update_card(weights: Path, evaluations: dict) -> tuple[Path, Path]:
-    """Re-evaluated held-out figures into an existing card (training facts kept)."""
+def update_card(weights: Path, evaluations: dict, model: KeypointModel | None = None) -> tuple[Path, Path]:
+    """Re-evaluated held-out figures into an existing card (training facts kept); with `model`
+    (the weights' model) also its description and the file's size (e.g. after a copy)."""
     import yaml
     y = weights.with_suffix(".yaml")
     if not y.is_file():
         raise FileNotFoundError(f"no model card {y} to update (train with --out to write one)")
     card = yaml.safe_load(y.read_text())
+    if model is not None:
+        card["description"] = _description(model)
+        card["weights_file_bytes"] = weights.stat().st_size
     card["held_out"] = evaluations
     card["targets"] = _targets(evaluations)
-    card["limits"] = _limits(card.get("scene"))
+    card["limits"] = _limits(card)
     return write_card(card, weights)
 
 
@@ -807,6 +924,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--threads", type=int, default=None, help="torch CPU threads; 0 = choose 1 or all cores by "
                                                               "timing during training (shared machines)")
     ap.add_argument("--threshold", type=float, default=0.5, help="confidence threshold for the evaluation")
+    ap.add_argument("--window-radius", type=float, default=None, metavar="PX",
+                    help="with --evaluate: held-out windows' reach in the test frames' px (default: the model's "
+                         "trained reach); the same value scores models of different work sizes on the same windows")
     ap.add_argument("--checkpoint", default=None, help="checkpoint file (default: OUT with .ckpt)")
     ap.add_argument("--checkpoint-every", type=int, default=200)
     ap.add_argument("--resume", action="store_true", help="continue from the checkpoint")
@@ -819,10 +939,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             model = load_weights(args.evaluate)
             evaluations = {}
             for name, ds in tests.items():
-                evaluations[name] = evaluate(model, ds, args.threshold)
+                evaluations[name] = evaluate(model, ds, args.threshold, window_radius_px=args.window_radius)
                 print_evaluation(name, evaluations[name])
             if args.update_card:
-                y, m = update_card(Path(args.evaluate), evaluations)
+                y, m = update_card(resolve_weights(args.evaluate), evaluations, model)
                 print(f"updated {y} and {m}")
             return 0
         if not args.data or not args.out:
@@ -831,9 +951,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         cfg = TrainConfig(keypoints=tuple(k.strip() for k in args.keypoints.split(",") if k.strip()), seed=args.seed,
                           coarse_steps=args.coarse_steps, fine_steps=args.fine_steps, coarse_batch=args.coarse_batch,
                           fine_batch=args.fine_batch, lr=args.lr, threads=args.threads)
+        H, W = ds.images.shape[1:3]
+        cfg = cfg.for_work_size((W, H))           # the model works at the data's size; px settings for it
         out = Path(args.out)
         ckpt = Path(args.checkpoint) if args.checkpoint else out.with_suffix(".ckpt")
-        print(f"training on {len(ds)} images ({args.data}); keypoints {', '.join(cfg.keypoints)}; "
+        print(f"training on {len(ds)} images {W}x{H} ({args.data}); keypoints {', '.join(cfg.keypoints)}; "
               f"{torch.get_num_threads()} threads", file=sys.stderr)
         model, report = train(ds, cfg, ckpt, args.checkpoint_every, args.resume)
         if cfg.threads == 0:

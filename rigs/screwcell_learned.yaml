@@ -4,14 +4,15 @@ description: >
   the robot, cameras and detector names of rigs/screwcell_rendered.yaml, but the screwdriver's tip,
   each screw's head point and each screw's axis (shank point on the platform -> head point, angle
   atan2(dv, du) from the shank to the head) come from the keypoint CNN of uibvs_learned
-  (learned/weights/screwcell_keypoints.pt, trained on domain-randomised renders of this cell; frames
-  are resized to its 320x240 work size); the tool's shaft direction stays the OpenCV `shaft_axis`.
-  Which screw is which is given per camera as its head's approximate image position (fractions of
-  the image width and height, any resolution), here for the scene's cameras at 90 degrees, as for
-  the OpenCV screw detectors: the model reads head and shank in a window around it. At another
-  camera_angle_deg give new `near` positions (python -m uibvs_sim.exp2 computes them for each
-  angle). The learned screw axis is only a 5-12 px line at the work size: several degrees less
-  accurate than `screw_axis` (see the model card learned/weights/screwcell_keypoints.md).
+  (learned/weights/screwcell_keypoints.pt, trained on domain-randomised renders of this cell at
+  the rig's 640x480, so its fine stage reads full-resolution pixels); the tool's shaft direction
+  stays the OpenCV `shaft_axis`. Which screw is which is given per camera as its head's
+  approximate image position (fractions of the image width and height, any resolution), here for
+  the scene's cameras at 90 degrees, as for the OpenCV screw detectors: the model reads head and
+  shank in a window around it. At another camera_angle_deg give new `near` positions
+  (python -m uibvs_sim.exp2 computes them for each angle). The learned screw axis joins two points
+  ~16 px apart: a few tenths of a degree less accurate than `screw_axis` (see the model card
+  learned/weights/screwcell_keypoints.md).
 frame_rate_hz: 30
 robot:
   plugin: rendered_ur10

@@ -154,6 +154,56 @@ def _short_training(fresh, cfg):
         assert rep["loss_last_50"] < rep["loss_first_20"]
 
 
+def test_model_config_round_trips_work_size_and_old_configs_load_as_320x240(tmp_path):
+    """The work size is a property of each model: saved and loaded with its weights; config dicts
+    written before it existed (the shipped dissector model's) load as 320x240 / 2."""
+    from uibvs_learned.model import KeypointModel, ModelConfig, NetConfig, save_weights
+
+    cfg = ModelConfig(("tool_tip", "screw_head"), NetConfig((8, 8, 16, 16), 4), NetConfig((8, 8, 16, 16), 2),
+                      windowed=("screw_head",), window_radius_px=36.0, work_size=(640, 480), coarse_downsample=4)
+    d = cfg.to_dict()
+    assert d["work_size"] == [640, 480] and d["coarse_downsample"] == 4
+    back = ModelConfig.from_dict(d)
+    assert back == cfg and back.work_size == (640, 480) and back.coarse_size == (160, 120)
+    old = {k: v for k, v in d.items() if k not in ("work_size", "coarse_downsample")}
+    legacy = ModelConfig.from_dict(old)
+    assert legacy.work_size == (320, 240) and legacy.coarse_downsample == 2 and legacy.coarse_size == (160, 120)
+    shipped = load_weights(DEFAULT_WEIGHTS)
+    assert shipped.config.work_size == (320, 240) and shipped.coarse_stride_px == 8
+    with pytest.raises(ValueError, match="does not divide"):
+        ModelConfig(("a",), work_size=(640, 480), coarse_downsample=7)
+
+    torch.manual_seed(0)
+    path = save_weights(KeypointModel(cfg), tmp_path / "m640.pt")
+    m = load_weights(path)
+    assert m.config.work_size == (640, 480) and m.coarse_stride_px == 16
+    # any frame size in, points out in that frame's pixels (resized to 640x480 and mapped back)
+    for h, w in ((480, 640), (240, 320)):
+        r = m.detect([np.full((h, w, 3), 128, np.uint8)])
+        assert r.points.shape == (1, 2, 2) and np.all(np.isfinite(r.points[0, 0]))
+        assert -0.5 <= r.points[0, 0, 0] <= w - 0.5 and -0.5 <= r.points[0, 0, 1] <= h - 0.5
+
+
+def test_pixel_training_settings_follow_the_work_size():
+    """TrainConfig's pixel settings are derived from the data's size: at 320x240 they are the values
+    the shipped models were trained with; at 640x480 the crop jitters double and the windowed reach
+    is capped so the head stays well inside the (unchanged) 96 px crop."""
+    from uibvs_learned.model import coarse_downsample_for
+    from uibvs_learned.train import TrainConfig
+
+    a = TrainConfig().for_work_size((320, 240))
+    assert (a.crop_jitter_px, a.recentred_jitter_px, a.window_radius_px, a.window_absent_px, a.crop_border_px) \
+        == (14.0, 4.0, 28.0, 12.0, 4.0)
+    b = TrainConfig().for_work_size((640, 480))
+    assert (b.crop_jitter_px, b.recentred_jitter_px, b.window_radius_px, b.crop_border_px) == (28.0, 8.0, 36.0, 4.0)
+    assert b.window_absent_px == pytest.approx(36.0 * 12 / 28)
+    assert b.for_work_size((640, 480)) == b                               # idempotent; given values are kept
+    assert TrainConfig(window_radius_px=20.0).for_work_size((640, 480)).window_radius_px == 20.0
+    assert coarse_downsample_for((320, 240)) == 2 and coarse_downsample_for((640, 480)) == 4
+    with pytest.raises(ValueError, match="multiple of 160"):
+        coarse_downsample_for((500, 375))
+
+
 def test_yolo_box_centre_adapter(tmp_path, monkeypatch):
     with pytest.raises(FileNotFoundError, match="never downloads"):
         YoloBoxCentre({"weights": str(tmp_path / "best.pt")})

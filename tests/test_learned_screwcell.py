@@ -23,7 +23,16 @@ from uibvs_learned.train import window_set  # noqa: E402
 ROOT = Path(__file__).resolve().parents[1]
 WEIGHTS = "screwcell_keypoints"
 NEAR2 = {"overhead": [0.52, 0.76], "side": [0.63, 0.63]}          # screw2 at 90 degrees (the rigs' near)
-AXIS_MEDIAN_DEG = 5.0     # model card: held-out median 1.7 deg randomised, 0.7 deg nominal
+# Bounds on fresh frames at the model's work size, in its pixels: median 1.5 px, 90th percentile 4 px and
+# axis-angle median 5 deg for a 320x240 model (held-out ~0.3 px, 0.7-1.7 deg), divided by width / 320: a
+# 640x480 model must halve them in its own pixels (its card: median 0.18-0.35 px, axis 0.6-0.8 deg), which a
+# 320x240 model reading 640x480 frames (errors doubled, ~0.5 px median) would barely meet.
+MEDIAN_PX, P90_PX, AXIS_MEDIAN_DEG = 1.5, 4.0, 5.0
+
+
+def _bounds(model) -> tuple[float, float, float]:
+    s = model.config.work_size[0] / 320
+    return MEDIAN_PX / s, P90_PX / s, AXIS_MEDIAN_DEG / s
 
 
 def _wrap_deg(a):
@@ -36,16 +45,19 @@ def model():
 
 
 @pytest.fixture(scope="module")
-def fresh() -> dict[str, KeypointDataset]:
-    """Freshly rendered frames (seeds not used for training or the model card): randomised, and
-    as the rig renders (640x480 at 60/90/120 degrees, resized to the work size)."""
-    return {"randomised": generate(16, seed=90310, scene="screwcell", progress=False),
-            "nominal": generate(8, seed=90311, scene="screwcell", recipe="nominal", progress=False)}
+def fresh(model) -> dict[str, KeypointDataset]:
+    """Freshly rendered frames (seeds not used for training or the model card) at the model's work
+    size (the rig's 640x480 for the shipped model): randomised, and as the rig renders (60/90/120
+    degrees)."""
+    size = model.config.work_size
+    return {"randomised": generate(16, seed=90310, scene="screwcell", image_size=size, progress=False),
+            "nominal": generate(8, seed=90311, scene="screwcell", recipe="nominal", image_size=size, progress=False)}
 
 
 def test_shipped_weights_are_small_and_windowed(model):
     path = resolve_weights(WEIGHTS)
     assert path.is_file() and path.stat().st_size < 1_000_000
+    assert model.config.work_size == (640, 480) and model.config.coarse_size == (160, 120)   # the rig's frames
     assert path.with_suffix(".md").is_file() and path.with_suffix(".yaml").is_file()
     assert model.keypoints == ("tool_tip", "screw_head", "screw_shank")
     assert model.config.windowed == ("screw_head", "screw_shank")
@@ -72,12 +84,13 @@ def test_shipped_weights_locate_keypoints_in_fresh_renders(model, fresh, which):
         assert wvis[:, j].sum() >= 10 and ok.sum() >= 0.8 * wvis[:, j].sum(), (which, name)
         errs[name] = np.linalg.norm(w.points[ok, j] - truth[ok, j], axis=-1)
     # the model card's held-out target is median <= 1 px, p95 <= 3 px; a few frames get a looser bound
+    med, p90, axis_med = _bounds(model)
     for name, e in errs.items():
-        assert np.median(e) < 1.5 and np.percentile(e, 90) < 4.0, (which, name, np.round(np.sort(e), 2))
+        assert np.median(e) < med and np.percentile(e, 90) < p90, (which, name, np.round(np.sort(e), 2))
     both = wvis.all(axis=1) & wfound.all(axis=1)
     ang = lambda p: np.degrees(np.arctan2(p[:, 0, 1] - p[:, 1, 1], p[:, 0, 0] - p[:, 1, 0]))  # noqa: E731
     err = np.abs(_wrap_deg(ang(w.points[both]) - ang(truth[both])))
-    assert both.sum() >= 10 and np.median(err) < AXIS_MEDIAN_DEG, (which, np.round(np.sort(err), 1))
+    assert both.sum() >= 10 and np.median(err) < axis_med, (which, np.round(np.sort(err), 1))
 
 
 
