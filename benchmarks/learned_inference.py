@@ -17,6 +17,14 @@ and prints ms per frame, ms per frame pair, found / visible and the error vs gro
 p95 px over visible frames where found). Times are wall-clock means after a warm-up call; other
 load on the machine shows in them.
 
+    python benchmarks/learned_inference.py --jitter
+
+The servo's view of a detector instead: the forceps tip stepped 40 times by 3.4 µm (~0.04 px)
+past the home and blade goals of the default rig; per detector (learned / OpenCV tip) the
+error's std per image axis and the mean and max change of the error between neighbouring steps.
+A servo cannot settle closer than that jitter (why `rigs/dissector_learned.yaml` sets
+tolerance_px 0.5).
+
     python benchmarks/learned_inference.py --scene screwcell [--frames 12] [--angle 90] [--views 1]
 
 EXP-2 instead: the rendered UR10 cell of rigs/screwcell_rendered.yaml (640x480, cameras
@@ -61,6 +69,39 @@ def _accuracy(dets, ds, k):
     return f"{len(err):4d}/{int(vis.sum()):<4d} {np.median(e):10.3f} {np.percentile(e, 95):7.3f}"
 
 
+def _jitter(args) -> int:
+    from uibvs_learned.plugin import LearnedKeypoint
+    from uibvs_sim.dissector import dissector_world
+
+    world = dissector_world(seed=0)
+    stage = world.stage
+    dets = {"learned": LearnedKeypoint({"weights": args.weights, "keypoint": "forceps_tip",
+                                        "threads": args.threads or 1, "views": args.views}),
+            "OpenCV taper_tip": TaperTip({})}
+    print("forceps tip stepped 40 x (6, 3, 0) counts (3.4 µm, ~0.04 px) from 10 µm above each goal, 320x240; "
+          "error = detected − projected truth, px")
+    print(f"{'goal':6} {'detector':18} {'std u/v overhead':>17} {'std u/v side':>14} {'mean |step|':>11} "
+          f"{'max |step|':>10}")
+    for goal in ("cone_vertex", "blade_centre"):
+        g = stage.counts_for_tip_world(world.points[goal])
+        errs = {k: [] for k in dets}
+        for i in range(40):
+            stage.teleport(np.round(g + np.array([6.0 * i, 3.0 * i, 20.0])))
+            frames = [Frame(c, i, 0.0, world.render(c)) for c in ("overhead", "side")]
+            truth = [world.project(c)["tool_tip"] for c in ("overhead", "side")]
+            for k, det in dets.items():
+                errs[k].append(np.concatenate([d.points[0] - t if d.found else [np.nan, np.nan]
+                                               for d, t in zip((det.detect(f) for f in frames), truth)]))
+        for k, e in errs.items():
+            e = np.array(e)
+            step = np.abs(np.diff(e, axis=0))
+            sd = np.nanstd(e, axis=0)
+            print(f"{goal.split('_')[0]:6} {k:18} {sd[0]:8.2f} /{sd[1]:5.2f} {sd[2]:7.2f} /{sd[3]:5.2f} "
+                  f"{np.nanmean(step):11.2f} {np.nanmax(step):10.2f}")
+    world.close()
+    return 0
+
+
 def _screwcell(args) -> int:
     import torch
     from uibvs_learned.plugin import LearnedAxis, LearnedKeypoint
@@ -85,7 +126,7 @@ def _screwcell(args) -> int:
     for d in distances:
         for s in screws.values():
             target = np.concatenate([s.head_mm + d * s.axis, angles_from_axis(-s.axis)])
-            arm._q = arm.inverse_kinematics(target, arm.joint_positions()).copy()   # teleport: a static scene
+            arm.teleport(arm.inverse_kinematics(target, arm.joint_positions()))
             pairs.append([Frame(c, len(pairs), 0.0, world.render(c)) for c in ("overhead", "side")])
             truths.append({c: world.project(c) for c in ("overhead", "side")})
     pairs, truths = pairs[:args.frames], truths[:args.frames]
@@ -165,8 +206,11 @@ def main(argv=None) -> int:
     ap.add_argument("--recipe", default="nominal", choices=["nominal", "randomised"], help="dissector frames")
     ap.add_argument("--seed", type=int, default=7, help="dissector frames")
     ap.add_argument("--angle", type=float, default=90.0, help="screwcell: degrees between the cameras")
-    ap.add_argument("--views", type=int, default=1, help="screwcell: the learned detectors' fine-stage views")
+    ap.add_argument("--views", type=int, default=1, help="the learned detectors' fine-stage views")
+    ap.add_argument("--jitter", action="store_true", help="dissector: the tip detectors' jitter as the tip moves")
     args = ap.parse_args(argv)
+    if args.jitter:
+        return _jitter(args)
     if args.scene == "screwcell":
         args.frames = args.frames or 12
         return _screwcell(args)

@@ -5,9 +5,10 @@ description: >
   (learned/weights/dissector_keypoints.pt, trained on domain-randomised renders of this scene; see
   its model card). The cone vertex (Hough flank lines) and the tip's shadow stay OpenCV, as the
   model was not trained on them.
-  The learned tip moves by up to ~1 px between frames ~0.04 px apart (std ~0.45 px along the
-  forceps in both views, where OpenCV's edge fit moves ~0.1 px), so a servo cannot settle within
-  the task's 0.2 px: this rig sets the point servo tolerance to 0.5 px (task_params).
+  As the tip moves, the learned tip's error along the forceps varies with a std of ~0.4-0.5 px
+  (OpenCV's taper_tip: 0.16-0.26 px; python benchmarks/learned_inference.py --jitter), so a servo
+  does not settle within the task's 0.2 px: this rig sets the point servo tolerance to 0.5 px
+  (task_params).
 frame_rate_hz: 30
 task_params:
   tolerance_px: 0.5           # point servo tolerance per camera, matched to the learned tip's jitter

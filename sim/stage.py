@@ -163,6 +163,16 @@ class CartesianStage:
         self.last_command_clipped = bool(np.any(clipped != tgt))
         self._target = clipped
 
+    def teleport(self, counts) -> None:
+        """Put the axes at `counts`, at rest, without simulating the motion (static studies and
+        benchmarks that need frames at chosen poses; a task never calls this)."""
+        x = np.asarray(counts, dtype=float)
+        if x.shape != (3,) or not np.all(np.isfinite(x)):
+            raise ValueError(f"counts: expected 3 finite values, got {counts!r}")
+        if np.any(x < self.limits_counts[:, 0]) or np.any(x > self.limits_counts[:, 1]):
+            raise ValueError(f"counts: {x} outside limits_counts {self.limits_counts.tolist()}")
+        self._x, self._target, self._v = x.copy(), x.copy(), np.zeros(3)
+
     def stop(self) -> None:
         """Decelerate every axis at its max acceleration to rest and hold there."""
         stop_dist = np.sign(self._v) * self._v ** 2 / (2.0 * self.max_accel_counts_s2)

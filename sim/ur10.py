@@ -306,6 +306,17 @@ class UR10Arm:
                    and self._spin_cmd == 0.0)
         return bool(at_rest and np.all(np.abs(e[:3]) <= tol_mm) and np.all(np.abs(e[3:]) <= tol_deg))
 
+    def teleport(self, q) -> None:
+        """Put the arm at joint angles `q` (rad), at rest, without simulating the motion (static
+        studies and benchmarks that need frames at chosen poses; a task never calls this)."""
+        q = _joints(q)
+        lim = self.joint_limits_rad
+        if np.any(q < lim[:, 0]) or np.any(q > lim[:, 1]):
+            raise ValueError(f"q: {np.degrees(q)} deg outside joint_limits_deg")
+        self._q, self._qd, self._v = q.copy(), np.zeros(6), np.zeros(5)
+        self._stopping = False
+        self._target = self.coordinates()
+
     # -- state ---------------------------------------------------------------------------------
     def joint_positions(self) -> np.ndarray:
         """Joint angles (rad), shape (6,)."""

@@ -222,3 +222,15 @@ def test_stage_setup_bad_arguments():
         stage_setup(noise_px=-1.0)
     with pytest.raises(ValueError, match="image_size"):
         stage_setup(image_size=(640,))
+
+
+def test_teleport_puts_the_stage_at_rest_there_and_refuses_bad_counts():
+    st = CartesianStage(initial_counts=(50000, 50000, 50000))
+    st.command([60000, 50000, 50000])
+    st.advance(0.05)
+    st.teleport([40000, 41000, 42000])
+    assert np.array_equal(st.coordinates(), [40000, 41000, 42000]) and st.is_settled()
+    with pytest.raises(ValueError):
+        st.teleport([0, 0, 1e9])
+    with pytest.raises(ValueError):
+        st.teleport([1, 2])

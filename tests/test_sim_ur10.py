@@ -346,3 +346,16 @@ def test_ur10_setup_bad_arguments():
         ur10_setup(camera_angle_deg=200.0)
     with pytest.raises(ValueError, match="image_size"):
         ur10_setup(image_size=(0, 480))
+
+
+def test_teleport_puts_the_arm_at_rest_at_those_joints():
+    arm = UR10Arm(UR10_HOME_Q)
+    r = arm.coordinates()
+    arm.command(r + np.array([20.0, 0, 0, 0, 0]))
+    arm.advance(0.1)
+    q = np.asarray(UR10_HOME_Q, float) + np.radians([5, -3, 4, 2, -2, 10])
+    arm.teleport(q)
+    assert np.allclose(arm.joint_positions(), q) and arm.is_settled()
+    assert np.allclose(arm.coordinates(), arm.tool_coordinates(q))
+    with pytest.raises(ValueError):
+        arm.teleport(np.full(6, 100.0))
