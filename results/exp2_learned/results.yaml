@@ -3,8 +3,8 @@ rig_choice: given with --rig
 task: tasks/screwdriving.yaml
 settings: []
 angles_deg:
-- 90.0
 - 60.0
+- 90.0
 - 120.0
 forms:
 - signed
@@ -498,6 +498,263 @@ runs:
         align near: 70
         back off: 122
         approach: 105
+        turn: 1
+    screw3:
+      aligned: false
+      position_mm: .nan
+      angle_deg: .nan
+      error_xyz_mm:
+      - .nan
+      - .nan
+      - .nan
+      far_angle_deg: .nan
+      standoff_off_axis_mm: .nan
+      standoff_height_mm: .nan
+      approach_off_axis_mm: .nan
+      approach_last5_off_axis_mm: .nan
+      driven: false
+      depth_mm: 0.0
+      ticks: {}
+  screws_driven: 1
+- seed: 2
+  angle_deg: 90.0
+  form: signed
+  status: succeeded
+  reason: ''
+  run_dir: results/exp2_learned/runs/screwdriving-20261212-164920
+  wall_s: 394.7383335859995
+  cpu_s: 397.506755501
+  ticks: 3123
+  sim_time_s: 104.06666666666332
+  image_size:
+  - 640
+  - 480
+  screws:
+    screw1:
+      aligned: true
+      position_mm: 0.2511126214684543
+      angle_deg: 0.6402420636982915
+      error_xyz_mm:
+      - 0.0548679438727504
+      - -0.2433779235864506
+      - 0.028534955873169565
+      far_angle_deg: 2.2568944920380276
+      standoff_off_axis_mm: 0.5033316037159326
+      standoff_height_mm: 68.65337128647252
+      approach_off_axis_mm: 4.085229289660756
+      approach_last5_off_axis_mm: 0.99586123658061
+      driven: true
+      depth_mm: 4.5
+      ticks:
+        detect: 4
+        align far: 123
+        locate: 265
+        align near: 85
+        back off: 102
+        approach: 105
+        turn: 96
+        store: 8
+        retract: 108
+    screw2:
+      aligned: true
+      position_mm: 0.32632291661130935
+      angle_deg: 0.4387914855134194
+      error_xyz_mm:
+      - 0.2920455380723297
+      - 0.14410172134198262
+      - -0.020754361084662776
+      far_angle_deg: 1.7279877767241296
+      standoff_off_axis_mm: 0.8178848814122455
+      standoff_height_mm: 67.83167076656432
+      approach_off_axis_mm: 8.717599810505302
+      approach_last5_off_axis_mm: 6.5165257853257055
+      driven: true
+      depth_mm: 4.5
+      ticks:
+        detect: 4
+        align far: 172
+        locate: 278
+        align near: 73
+        back off: 216
+        approach: 107
+        turn: 96
+        store: 8
+        retract: 102
+    screw3:
+      aligned: true
+      position_mm: 0.27612401018689586
+      angle_deg: 0.4602520830740428
+      error_xyz_mm:
+      - -0.19307116587287965
+      - -0.025008759922094725
+      - 0.19581255280839116
+      far_angle_deg: 3.251326976670015
+      standoff_off_axis_mm: 1.2745359936989598
+      standoff_height_mm: 68.08413131681817
+      approach_off_axis_mm: 14.325052714808283
+      approach_last5_off_axis_mm: 4.215199182959996
+      driven: true
+      depth_mm: 4.5
+      ticks:
+        detect: 4
+        align far: 339
+        locate: 281
+        align near: 83
+        back off: 123
+        approach: 125
+        turn: 96
+        store: 8
+        retract: 112
+  screws_driven: 3
+- seed: 2
+  angle_deg: 60.0
+  form: signed
+  status: failed
+  reason: 'turn screw3: tip 0.8 mm from screw3 head (tolerance 0.5 mm)'
+  run_dir: results/exp2_learned/runs/screwdriving-20261212-165554
+  wall_s: 383.77706894199946
+  cpu_s: 386.563597811
+  ticks: 2997
+  sim_time_s: 99.86666666666356
+  image_size:
+  - 640
+  - 480
+  screws:
+    screw1:
+      aligned: true
+      position_mm: 0.15617876443884496
+      angle_deg: 0.6094039820945376
+      error_xyz_mm:
+      - -0.04042865190717748
+      - 0.05515051497427237
+      - 0.14041278882169195
+      far_angle_deg: 2.951142161957541
+      standoff_off_axis_mm: 2.2111739758991646
+      standoff_height_mm: 69.7038647252325
+      approach_off_axis_mm: 18.41687804476194
+      approach_last5_off_axis_mm: 0.5367393225785569
+      driven: true
+      depth_mm: 4.5
+      ticks:
+        detect: 4
+        align far: 119
+        locate: 261
+        align near: 87
+        back off: 104
+        approach: 108
+        turn: 96
+        store: 8
+        retract: 107
+    screw2:
+      aligned: true
+      position_mm: 0.4328674557990124
+      angle_deg: 0.3148000037539567
+      error_xyz_mm:
+      - 0.38130135285359756
+      - 0.14307189498397577
+      - -0.14667632892740556
+      far_angle_deg: 2.824410134856654
+      standoff_off_axis_mm: 1.2468698076074292
+      standoff_height_mm: 68.19645176832285
+      approach_off_axis_mm: 34.8455826731298
+      approach_last5_off_axis_mm: 13.561366264715616
+      driven: true
+      depth_mm: 4.5
+      ticks:
+        detect: 4
+        align far: 182
+        locate: 314
+        align near: 80
+        back off: 106
+        approach: 325
+        turn: 96
+        store: 8
+        retract: 103
+    screw3:
+      aligned: true
+      position_mm: 0.7685597285649479
+      angle_deg: 0.7100589971119315
+      error_xyz_mm:
+      - 0.06976319191710445
+      - 0.008241819359191993
+      - 0.7653425545721433
+      far_angle_deg: 4.397741938860127
+      standoff_off_axis_mm: 0.7396936506735181
+      standoff_height_mm: 68.33797352791447
+      approach_off_axis_mm: 11.08833814903407
+      approach_last5_off_axis_mm: 3.7421070928874074
+      driven: false
+      depth_mm: 0.0
+      ticks:
+        detect: 4
+        align far: 262
+        locate: 304
+        align near: 93
+        back off: 114
+        approach: 107
+        turn: 1
+  screws_driven: 2
+- seed: 2
+  angle_deg: 120.0
+  form: signed
+  status: failed
+  reason: 'turn screw2: tip 0.7 mm from screw2 head (tolerance 0.5 mm)'
+  run_dir: results/exp2_learned/runs/screwdriving-20261212-170218
+  wall_s: 247.79662112899678
+  cpu_s: 249.34205410200013
+  ticks: 1863
+  sim_time_s: 62.066666666665704
+  image_size:
+  - 640
+  - 480
+  screws:
+    screw1:
+      aligned: true
+      position_mm: 0.20535640737574962
+      angle_deg: 0.8417738809106905
+      error_xyz_mm:
+      - -0.13535859356966284
+      - 0.009230829438550359
+      - -0.15415607994819425
+      far_angle_deg: 0.9774686561343859
+      standoff_off_axis_mm: 0.6065954966908366
+      standoff_height_mm: 68.8473994629071
+      approach_off_axis_mm: 11.711655687739409
+      approach_last5_off_axis_mm: 4.30417680485389
+      driven: true
+      depth_mm: 4.5
+      ticks:
+        detect: 4
+        align far: 123
+        locate: 259
+        align near: 73
+        back off: 103
+        approach: 107
+        turn: 96
+        store: 8
+        retract: 113
+    screw2:
+      aligned: true
+      position_mm: 0.6591312452982658
+      angle_deg: 1.2648217843347924
+      error_xyz_mm:
+      - 0.0421182501200974
+      - 0.5254023668497041
+      - 0.3957681195397029
+      far_angle_deg: 1.366823489752479
+      standoff_off_axis_mm: 1.953300138595511
+      standoff_height_mm: 69.52946825819484
+      approach_off_axis_mm: 14.998275415817963
+      approach_last5_off_axis_mm: 5.8019050600862485
+      driven: false
+      depth_mm: 0.0
+      ticks:
+        detect: 4
+        align far: 168
+        locate: 405
+        align near: 70
+        back off: 226
+        approach: 103
         turn: 1
     screw3:
       aligned: false
