@@ -91,17 +91,16 @@ def cmd_validate(args) -> int:
     for name in args.tasks:
         task_file = Path(name)
         diags: list[Diagnostic] = []
-        roles = None
+        rig = None
         rig_file = _rig_path(args, task_file)
         if rig_file is not None:
             try:
                 rig = load_rig(rig_file, reg)
-                roles = rig.roles()
             except InvalidFile as exc:
                 diags += exc.diagnostics
         try:
-            load_task(task_file, reg, roles, include_path=args.include_path,
-                      rig_params=rig.task_params if rig_file is not None and roles is not None else None)
+            load_task(task_file, reg, rig.roles() if rig else None, include_path=args.include_path,
+                      rig_params=rig.task_params if rig else None)
         except InvalidFile as exc:
             diags += exc.diagnostics
         ok = ok and not diags
