@@ -429,9 +429,16 @@ class ScrewDrivingWorld(UR10World):
             target[:3] -= moved * s.axis
             self.robot.command(target)
 
+    def turning(self) -> bool:
+        """The screwdriver is being turned or still runs down. Only a turn drives a screw: a tool
+        that merely passes through a screw's engagement zone leaves it exactly as it was."""
+        if self.spin_drive == "wrist":
+            return self.robot.spinning()
+        return self._spin_cmd != 0.0 or self._bit_rate != 0.0
+
     def advance(self, dt_s: float) -> None:
         """One camera frame: arm, screwdriver rotation, and the screw the bit was seated on."""
-        engaged = self.engaged_screw()
+        engaged = self.engaged_screw() if self.turning() else None
         before = self.spin_angle_deg()
         dt = float(dt_s)
         if self.spin_drive == "bit" and np.isfinite(dt) and dt > 0:

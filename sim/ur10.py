@@ -291,6 +291,11 @@ class UR10Arm:
         """Accumulated rotation about the tool axis (deg) since construction."""
         return self._spin_angle
 
+    def spinning(self) -> bool:
+        """A spin is commanded or still running down (tool motions alone are not a spin: their
+        rotation about the tool axis is rounding noise in the resolved rates)."""
+        return self._spin_cmd != 0.0 or abs(self._spin_rate) > _REST_SPEED
+
     def stop(self) -> None:
         """Decelerate every tool coordinate (and spin) at the tool acceleration limits, then hold."""
         self._stopping = True

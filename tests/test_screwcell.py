@@ -225,6 +225,29 @@ def test_misaligned_tool_is_refused_with_the_reason_and_the_screw_stays(cell):
     assert w.spin_refusal() == "" and w.engaged_screw() == "screw2"
 
 
+def test_a_tool_passing_through_the_engagement_zone_without_turning_leaves_the_screw_exactly(cell):
+    """Rounding noise in the spin reading (the wrist's spin angle integrates J q-dot) must not
+    drive a screw that the tool only passes over: only a turn drives a screw."""
+    w = cell
+    s = w.screw_states["screw2"]
+    head, axis = s.head_mm.copy(), s.axis.copy()
+    side = perpendicular(axis)
+    move_to(w, np.concatenate([head + 2.3 * side, angles_from_axis(-axis)]))
+    ticks = iter(range(1, 10**6))
+    w.spin_angle_deg = lambda: next(ticks) * 1e-15          # a reading that drifts by rounding noise
+    tilted = rotation_about_axis(side, np.deg2rad(4.1)) @ -axis
+    w.robot.command(np.concatenate([head, angles_from_axis(tilted)]))  # position arrives before the tilt
+    passed_through = False
+    for _ in range(int(30.0 / DT)):
+        passed_through |= w.engaged_screw() == "screw2"
+        w.advance(DT)
+        if w.is_settled():
+            break
+    assert passed_through, "the move did not cross the engagement zone: the test checks nothing"
+    assert s.depth_mm == 0.0
+    np.testing.assert_array_equal(s.head_mm, head)
+
+
 def test_screw_model_on_the_projective_ur10_world_and_the_wrist_limit():
     w = screwdriving_world(seed=0, model=ScrewModel(pitch_mm=1.0, drive_depth_mm=3.0))
     assert "mm from screw" in w.spin_refusal()
