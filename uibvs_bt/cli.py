@@ -35,6 +35,17 @@ def _parse_sets(items: list[str]) -> tuple[dict, dict]:
     return task, rig
 
 
+def _seed_arg(text: str) -> int:
+    """--seed: a whole number >= 0 (numpy's seeding refuses negatives)."""
+    try:
+        seed = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got {text!r}") from None
+    if seed < 0:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got {seed}")
+    return seed
+
+
 def _rig_path(args, task_file: Path) -> Path | None:
     if getattr(args, "rig", None):
         return Path(args.rig)
@@ -72,7 +83,7 @@ def cmd_run(args) -> int:
     try:
         result = run_task(task, rig, reg, out=args.out, seed=args.seed,
                           progress=None if args.quiet else sys.stderr, max_ticks=args.max_ticks,
-                          command_line=["uibvs"] + sys.argv[1:], save_frames=args.save_frames)
+                          command_line=["uibvs"] + args.argv, save_frames=args.save_frames)
     except InvalidFile as exc:
         _print_diags(exc.diagnostics)
         return EXIT_INVALID
@@ -189,7 +200,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="task parameter, or rig.<path>=VALUE for a rig value (YAML value)")
     p.add_argument("--out", default="runs", help="folder for run folders (default: ./runs)")
-    p.add_argument("--seed", type=int, default=None, help="seed for simulated rigs")
+    p.add_argument("--seed", type=_seed_arg, default=None,
+                   help="seed for simulated rigs (default: one is drawn; meta.yaml and the summary say which)")
     p.add_argument("--max-ticks", type=int, default=None, help="stop (robot halted) after N ticks")
     p.add_argument("--quiet", action="store_true", help="no live progress line")
     p.add_argument("--save-frames", action="store_true",
@@ -227,7 +239,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
     args = build_parser().parse_args(argv)
+    args.argv = argv          # recorded in meta.yaml, so the run can be repeated
     return args.fn(args)
 
 

@@ -6,6 +6,7 @@ running leaf stops the robot — and the run folder is still written.
 """
 from __future__ import annotations
 
+import secrets
 import signal
 import sys
 import threading
@@ -36,6 +37,7 @@ class RunResult:
     ticks: int
     sim_time_s: float
     stored: dict = field(default_factory=dict)
+    seed: int | None = None        # the seed the run used (drawn when none was given)
 
     @property
     def exit_code(self) -> int:
@@ -60,6 +62,14 @@ class _Interrupt:
     def __exit__(self, *exc) -> None:
         if self._old is not None:
             signal.signal(signal.SIGINT, self._old)
+
+
+SEED_RANGE = 1_000_000  # drawn seeds are short enough to type back in
+
+
+def draw_seed() -> int:
+    """A fresh seed for a run that was given none, so that every run can be reproduced."""
+    return secrets.randbelow(SEED_RANGE)
 
 
 def _vec(x) -> list[float] | None:
@@ -98,14 +108,18 @@ def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | 
              run_dir: Path | None = None, on_tick=None, save_frames: bool = False) -> RunResult:
     """Run a validated task on a rig and write the run folder (under `out`, default ./runs).
 
+    With no `seed` one is drawn (`draw_seed`); either way it is recorded in meta.yaml and
+    result.yaml, so `--seed` that value reproduces the run.
     `save_frames` writes the camera frames with that tick's detections drawn into frames/ each
     time a leaf that looked at the cameras succeeds (e.g. after every detect and servo)."""
+    seed_source = "given" if seed is not None else "drawn"
+    seed = int(seed) if seed is not None else draw_seed()
     rig, _ = build_rig(rig_spec, registry, seed)
     robot = rig.robot
     run_dir = Path(run_dir) if run_dir else new_run_dir(Path(out or "runs"), task.name)
     recorder = RunRecorder(run_dir, robot.coordinate_names, robot.coordinate_units)
     recorder.write_inputs(task.as_data(), rig_spec.data,
-                          {"seed": seed, "command_line": command_line or sys.argv,
+                          {"seed": seed, "seed_source": seed_source, "command_line": command_line or sys.argv,
                            "uibvs_bt": __version__, "task_file": str(task.file),
                            "rig_file": str(rig_spec.file) if rig_spec.file else None})
     truth = rig.ground_truth()
@@ -193,4 +207,4 @@ def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | 
         summary = {"ticks": tick, "sim_time_s": float(rig.clock.now())}
         recorder.finish(status, reason, summary)
     stored = {k: {"values": v.values, "units": v.units} for k, v in ctx.stored.items()}
-    return RunResult(status, reason, run_dir, tick, float(rig.clock.now()), stored)
+    return RunResult(status, reason, run_dir, tick, float(rig.clock.now()), stored, seed)

@@ -3,9 +3,9 @@
 `make_plots` is loaded on first use so importing the recorder does not pay for matplotlib.
 """
 from .recorder import (EVENTS_FILE, FINAL_STATUSES, GROUND_TRUTH_FILE, RESULT_FILE, TICKS_FILE,
-                       RunData, RunRecorder, load_run, new_run_dir, summarize)
+                       RunData, RunRecorder, load_run, new_run_dir, reproduce_command, summarize)
 
-__all__ = ["new_run_dir", "RunRecorder", "RunData", "load_run", "summarize", "make_plots",
+__all__ = ["new_run_dir", "RunRecorder", "RunData", "load_run", "summarize", "reproduce_command", "make_plots",
            "RESULT_FILE", "TICKS_FILE", "EVENTS_FILE", "GROUND_TRUTH_FILE", "FINAL_STATUSES"]
 
 

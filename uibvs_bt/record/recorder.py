@@ -23,6 +23,7 @@ import math
 import os
 import platform
 import re
+import shlex
 import sys
 import tempfile
 import threading
@@ -221,6 +222,10 @@ class RunRecorder:
         meta["versions"] = versions
         for name, data in (("task.yaml", task), ("rig.yaml", rig), ("meta.yaml", meta)):
             _atomic_write_text(self._dir / name, _dump_yaml(data))
+        if meta.get("seed") is not None:
+            with self._lock:
+                self._result["seed"] = meta["seed"]
+                self._write_result_locked()
 
     # ------------------------------------------------------------------ per tick
     def tick(self, time_s: float, tick: int, leaf: str, r: Sequence[float],
@@ -511,6 +516,23 @@ def _g(x: Any) -> str:
     return "—" if x is None else f"{x:.6g}" if isinstance(x, (int, float)) else str(x)
 
 
+def reproduce_command(meta: dict) -> str | None:
+    """The `uibvs …` command line of a run with its seed made explicit, or None when the run did
+    not come from the command line (a study, a test)."""
+    argv, seed = list(meta.get("command_line") or []), meta.get("seed")
+    if not argv or argv[0] != "uibvs" or seed is None:
+        return None
+    kept, skip = [], False
+    for arg in argv:
+        if skip:
+            skip = False
+        elif arg == "--seed":
+            skip = True
+        elif not arg.startswith("--seed="):
+            kept.append(arg)
+    return shlex.join(kept + ["--seed", str(seed)])
+
+
 def summarize(run_dir: Path | str) -> str:
     """Human-readable report of a run folder (what `uibvs report RUN_DIR` prints)."""
     run = load_run(run_dir)
@@ -528,6 +550,13 @@ def summarize(run_dir: Path | str) -> str:
     lines.append(f"ticks:    {run.n_ticks}" + (f" ({run.skipped_rows} damaged rows skipped)"
                                                if run.skipped_rows else ""))
     lines.append(f"events:   {len(run.events)}")
+    seed = run.meta.get("seed", res.get("seed"))
+    if seed is not None:
+        drawn = " (drawn: no --seed was given)" if run.meta.get("seed_source") == "drawn" else ""
+        lines.append(f"seed:     {seed}{drawn}")
+        again = reproduce_command(run.meta)
+        if again:
+            lines.append(f"again:    {again}")
     if summ.get("plot_error"):
         lines.append(f"plots:    FAILED: {summ['plot_error']}")
 
