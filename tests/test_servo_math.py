@@ -405,6 +405,53 @@ def test_loop_reinitialises_on_stall_then_gives_up():
     assert t.outcome is Outcome.CONVERGED and loop.reinits == 1
 
 
+def _run_on_plant(loop, A, r, hidden, max_ticks=300):
+    """Ideal robot on f = A r; the features are unseen wherever hidden(r, tick) says so."""
+    reasons = []
+    for k in range(max_ticks):
+        f = A @ r
+        groups = [f[i:i + 2] for i in range(0, f.size, 2)]
+        if hidden(r, k):
+            groups[-1] = None                  # the last camera does not see the tool
+        t = loop.tick(r, point_features(groups))
+        reasons.append(t.reason)
+        if t.outcome.finished:
+            return t, r, reasons
+        if t.target is not None:
+            r = t.target
+    raise AssertionError("the loop did not finish")
+
+
+def test_a_probe_pose_that_hides_the_tool_falls_back_to_a_one_sided_difference():
+    """Re-probing with the tool on the goal can push it into the goal object (EXP-2: the tip 5 mm
+    inside the screw head at the -z pose): that axis uses the seen pose and the centre, and the
+    robot goes back to the centre before servoing on."""
+    A = np.array([[3.0, 0.0, 2.0], [0.0, 2.0, 3.0], [1.0, -1.0, 0.5], [0.5, 1.0, -2.0]])
+    goal_r = np.array([1.0, 2.0, 0.0])
+    loop = ServoLoop(A @ goal_r, BroydenEstimator(), config(tolerance=0.01, gain=0.8, max_step=[1.0] * 3,
+                                                            lost_ticks=3),
+                     probe_steps=0.5, probe_settle_ticks=0)
+    start = np.array([1.2, 1.9, 0.0])
+    t, r, reasons = _run_on_plant(loop, A, start.copy(), lambda r, k: r[2] < start[2] - 0.25)
+    assert t.outcome is Outcome.CONVERGED and np.allclose(A @ r, A @ goal_r, atol=0.02)
+    assert sum("probe move 6" in x and "waiting" in x for x in reasons) == 3      # lost_ticks frames
+    assert any("back to where the features were seen" in x for x in reasons)
+    np.testing.assert_allclose(loop.J[:, 2], A[:, 2], rtol=0.05)   # slope from the one-sided pair
+
+
+def test_a_probe_dropout_is_waited_out_and_both_unseen_poses_of_an_axis_are_lost():
+    A = np.array([[3.0, 0.0], [0.0, 2.0]])
+    loop = ServoLoop(A @ [1.0, 1.0], BroydenEstimator(), config(tolerance=0.01, lost_ticks=2),
+                     probe_steps=0.5, probe_settle_ticks=0)
+    t, _, reasons = _run_on_plant(loop, A, np.zeros(2), lambda r, k: k in (2, 3))   # two frames drop out
+    assert t.outcome is Outcome.CONVERGED and sum("waiting" in x for x in reasons) == 2
+    np.testing.assert_allclose(loop.J, A, atol=1e-9)          # a linear plant: the probe and secants are exact
+    lost = ServoLoop(A @ [1.0, 1.0], BroydenEstimator(), config(lost_ticks=1), probe_steps=0.5,
+                     probe_settle_ticks=0)
+    t, _, _ = _run_on_plant(lost, A, np.zeros(2), lambda r, k: abs(r[1]) > 0.25)      # ±y both hidden
+    assert t.outcome is Outcome.LOST and "probe move 4" in t.reason
+
+
 def test_loop_bad_input():
     with pytest.raises(ServoInputError, match="probe_steps"):
         ServoLoop([0, 0], BroydenEstimator(), config(), probe_steps=0)

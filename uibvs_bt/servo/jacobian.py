@@ -22,9 +22,13 @@ class CentralDifferenceProbe:
     measured coordinates and features. After 2m records `jacobian()` is available. Columns use
     the *measured* displacement, so a robot that stopped short (e.g. at a limit) still yields a
     correct slope, and a probe that barely moved the features raises `ProbeError`.
+
+    A probe pose where the features are not seen (the tool hidden behind or inside an object
+    next to the goal) is recorded with `record_unseen()`; given the features `f0` at r0, that
+    axis then falls back to the one-sided difference from r0 to the pose that was seen.
     """
 
-    def __init__(self, r0, steps, min_feature_change: float = 1.0):
+    def __init__(self, r0, steps, min_feature_change: float = 1.0, f0=None):
         self.r0 = as_vector("r0", r0)
         m = self.r0.shape[0]
         steps_arr = np.broadcast_to(np.asarray(steps, dtype=float), (m,)).copy() \
@@ -33,9 +37,10 @@ class CentralDifferenceProbe:
             raise ServoInputError(f"steps: every probe step must be finite and > 0, got {steps_arr}")
         self.steps = steps_arr
         self.min_feature_change = positive("min_feature_change", min_feature_change, allow_zero=True)
+        self.f0 = None if f0 is None else as_vector("f0", f0)
         self._targets = [self.r0 + s * h * np.eye(m)[j]
                          for j, h in enumerate(self.steps) for s in (+1.0, -1.0)]
-        self._records: list[tuple[np.ndarray, np.ndarray]] = []
+        self._records: list[tuple[np.ndarray, np.ndarray | None]] = []
 
     @property
     def m(self) -> int:
@@ -49,6 +54,10 @@ class CentralDifferenceProbe:
     def moves_total(self) -> int:
         return len(self._targets)
 
+    @property
+    def moves_recorded(self) -> int:
+        return len(self._records)
+
     def next_target(self) -> np.ndarray | None:
         """Absolute robot coordinates of the next probe position, or None when all are recorded."""
         return None if self.done else self._targets[len(self._records)].copy()
@@ -59,25 +68,46 @@ class CentralDifferenceProbe:
             raise ServoInputError("record: all probe positions have already been recorded")
         r = as_vector("r_measured", r_measured, self.m)
         f = as_vector("features", features)
-        if self._records and f.shape != self._records[0][1].shape:
-            raise ServoInputError(f"features: expected {self._records[0][1].shape[0]} values, "
-                                  f"got {f.shape[0]}")
+        size = next((g.shape for _, g in self._records if g is not None),
+                    None if self.f0 is None else self.f0.shape)
+        if size is not None and f.shape != size:
+            raise ServoInputError(f"features: expected {size[0]} values, got {f.shape[0]}")
         self._records.append((r, f))
 
+    def can_do_without(self) -> bool:
+        """Whether the pose now due may go unseen: the other pose of its axis was seen (or is
+        still to come) and the features at r0 are known."""
+        if self.done or self.f0 is None:
+            return False
+        i = len(self._records)
+        return i % 2 == 0 or self._records[i - 1][1] is not None
+
+    def record_unseen(self, r_measured) -> None:
+        """The features were not seen at the last requested target (see `can_do_without`)."""
+        if not self.can_do_without():
+            raise ServoInputError("record_unseen: this axis needs the features at this pose")
+        self._records.append((as_vector("r_measured", r_measured, self.m), None))
+
     def jacobian(self) -> np.ndarray:
-        """The central-difference Jacobian (k × m); ProbeError if an axis moved too little."""
+        """The Jacobian (k × m): central differences, one-sided where a pose was unseen;
+        ProbeError if an axis moved too little."""
         if not self.done:
             raise ServoInputError(f"jacobian: only {len(self._records)} of {self.moves_total} "
                                   f"probe moves recorded")
         cols = []
         for j in range(self.m):
             (r_plus, f_plus), (r_minus, f_minus) = self._records[2 * j], self._records[2 * j + 1]
+            if f_plus is None:
+                r_plus, f_plus = self.r0, self.f0
+            if f_minus is None:
+                r_minus, f_minus = self.r0, self.f0
             dr = r_plus[j] - r_minus[j]
             df = f_plus - f_minus
             change = float(np.sqrt(df @ df))
             if abs(dr) < 0.1 * self.steps[j]:
+                requested = (1.0 if any(x is self.r0 for x in (r_plus, r_minus)) else 2.0) * self.steps[j]
                 raise ProbeError(j, change, self.min_feature_change,
-                                 f"robot moved only {dr:.4g} of the requested {2 * self.steps[j]:.4g}")
+                                 f"robot moved only {dr:.4g} of the requested {requested:.4g}")
             if change < self.min_feature_change:
                 raise ProbeError(j, change, self.min_feature_change)
             cols.append(df / dr)

@@ -69,6 +69,8 @@ class ServoLoop:
         self._m = m
         self._probe: CentralDifferenceProbe | None = None
         self._probe_wait = 0
+        self._probe_missed = 0                       # frames the features were missing at this probe pose
+        self._return_to: np.ndarray | None = None    # after a probe that ended unseen: its centre
         self._prev: tuple[np.ndarray, np.ndarray] | None = None
         self.coast_when_lost = bool(coast_when_lost)
         self._last_step: np.ndarray | None = None
@@ -108,29 +110,49 @@ class ServoLoop:
     # -- probing ---------------------------------------------------------------------------
     def _probe_tick(self, r: np.ndarray, features: Features, settled: bool) -> LoopTick:
         if self._probe is None:
-            self._probe = CentralDifferenceProbe(r, self.probe_steps, self.min_feature_change)
-            self._probe_wait = 0
-            return LoopTick(Outcome.RUNNING, Phase.PROBING, self._probe.next_target(), None,
-                            self.reinits, "probe move 1")
+            f0 = features.values if features.complete else None
+            self._probe = CentralDifferenceProbe(r, self.probe_steps, self.min_feature_change, f0)
+            self._probe_wait = self._probe_missed = 0
+            self._return_to = None
+            return self._probing("probe move 1", self._probe.next_target())
         if not settled:
             self._probe_wait = 0
-            return LoopTick(Outcome.RUNNING, Phase.PROBING, None, None, self.reinits, "settling")
+            return self._probing("settling")
         if self._probe_wait < self.probe_settle_ticks:
             self._probe_wait += 1
-            return LoopTick(Outcome.RUNNING, Phase.PROBING, None, None, self.reinits, "settling")
-        if not features.complete:
-            return LoopTick(Outcome.LOST, Phase.PROBING, None, None, self.reinits,
-                            f"feature not seen during probe by {', '.join(features.missing)}")
-        self._probe.record(r, features.values)
-        self._probe_wait = 0
+            return self._probing("settling")
+        if self._return_to is not None:          # back where the features were seen: servo on
+            return self._start_servoing(r, features)
+        n = self._probe.moves_recorded + 1
+        if features.complete:
+            self._probe.record(r, features.values)
+        else:
+            # A pose next to an object may hide the tool: wait a few frames (a dropout comes
+            # back), then do without that pose if its axis still has a seen one and r0.
+            why = f"feature not seen during probe move {n} by {', '.join(features.missing)}"
+            self._probe_missed += 1
+            if self._probe_missed <= self.controller.config.lost_ticks:
+                return self._probing(why + " (waiting)")
+            if not self._probe.can_do_without():
+                return LoopTick(Outcome.LOST, Phase.PROBING, None, None, self.reinits, why)
+            self._probe.record_unseen(r)
+        self._probe_wait = self._probe_missed = 0
         if not self._probe.done:
-            n = len(self._probe._records) + 1
-            return LoopTick(Outcome.RUNNING, Phase.PROBING, self._probe.next_target(), None,
-                            self.reinits, f"probe move {n}")
+            return self._probing(f"probe move {n + 1}", self._probe.next_target())
         J0 = self._probe.jacobian()      # ProbeError propagates: the caller must know why
         self.estimator.reset(J0, self.probe_steps)
         self.controller.reset()
+        if not features.complete:
+            self._return_to = self._probe.r0
+            return self._probing("probe done: back to where the features were seen", self._return_to.copy())
+        return self._start_servoing(r, features)
+
+    def _probing(self, reason: str, target: np.ndarray | None = None) -> LoopTick:
+        return LoopTick(Outcome.RUNNING, Phase.PROBING, target, None, self.reinits, reason)
+
+    def _start_servoing(self, r: np.ndarray, features: Features) -> LoopTick:
         self._probe = None
+        self._return_to = None
         self._prev = None
         self.phase = Phase.SERVOING
         return self._servo_tick(r, features)
