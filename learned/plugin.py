@@ -38,18 +38,12 @@ from typing import Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
-from uibvs_bt.interfaces import Detection, Frame, RigContext
+from uibvs_bt.interfaces import Detection, Frame, RigContext, validate_params
 
 from . import DEFAULT_WEIGHTS, resolve_weights
 
 SCREWCELL_WEIGHTS = "screwcell_keypoints"     # the shipped EXP-2 model (tool_tip, screw_head, screw_shank)
 _MAX_OFFSET_SLACK = 1.25                      # default max_offset_frac = trained reach x this
-
-
-def _params(cls, params):
-    if isinstance(params, cls.Params):
-        return params
-    return cls.Params.model_validate({} if params is None else params)
 
 
 def _image_key(image: np.ndarray) -> bytes:
@@ -282,8 +276,8 @@ class LearnedKeypoint(_ModelDetector):
     name = "learned_keypoint"
 
     def __init__(self, params=None, context: RigContext | None = None):
-        p = self.params = _params(type(self), params)
-        role = (context.shared.get("role") if context is not None else None)
+        p = self.params = validate_params(type(self), params)
+        role = (context.role if context is not None else None)
         self._shared = _SharedModel.get(p.weights, p.device, p.threads)
         model = self._shared.model
         self.keypoint = _resolve_keypoint(model, p.keypoint, role, p.weights)
@@ -349,7 +343,7 @@ class LearnedAxis(_ModelDetector):
     name = "learned_axis"
 
     def __init__(self, params=None, context: RigContext | None = None):
-        p = self.params = _params(type(self), params)
+        p = self.params = validate_params(type(self), params)
         self._shared = _SharedModel.get(p.weights, p.device, p.threads)
         model = self._shared.model
         self.keypoints = [_resolve_keypoint(model, p.from_keypoint, None, p.weights, "from_keypoint"),
@@ -448,7 +442,7 @@ class YoloBoxCentre:
     name = "yolo_box_centre"
 
     def __init__(self, params=None, context: RigContext | None = None):
-        p = self.params = _params(type(self), params)
+        p = self.params = validate_params(type(self), params)
         path = Path(p.weights).expanduser()
         if not path.is_file():
             raise FileNotFoundError(f"weights: no file {str(path)!r} (yolo_box_centre uses weights on disk only "

@@ -98,7 +98,7 @@ import cv2
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from uibvs_bt.interfaces import Detection, Frame, RigContext
+from uibvs_bt.interfaces import Detection, Frame, RigContext, validate_params
 
 from . import vision_core as vc
 
@@ -109,13 +109,6 @@ BLADE_HSV = ((135, 80, 50), (172, 255, 255))
 FORCEPS_HSV = ((95, 45, 15), (130, 255, 200))
 TRAY_HSV = ((5, 8, 40), (35, 90, 255))
 _CONFIDENCE_SCALE_PX = 0.25   # confidence = exp(−predicted tip error / this)
-
-
-def _params(cls, params):
-    """Accept the factory's Params or a plain mapping (validated)."""
-    if isinstance(params, cls.Params):
-        return params
-    return cls.Params.model_validate({} if params is None else params)
 
 
 def _check_hsv_pair(low_name: str, low: HSV, high_name: str, high: HSV) -> None:
@@ -221,7 +214,7 @@ class ColorPatchCentroid:
     name = "color_centroid"
 
     def __init__(self, params=None, context: RigContext | None = None):
-        self.params = _params(type(self), params)
+        self.params = validate_params(type(self), params)
 
     def detect(self, frame: Frame) -> Detection:
         patch = _largest_patch(frame, self.params, self.name, "colour", margin=4)
@@ -325,7 +318,7 @@ class ConeVertex:
     name = "cone_vertex"
 
     def __init__(self, params=None, context: RigContext | None = None):
-        p = self.params = _params(type(self), params)
+        p = self.params = validate_params(type(self), params)
         self.cfg = p.wedge_config(hough_min_votes=p.hough_min_votes, hough_theta_deg=p.hough_theta_deg,
                                   hough_max_lines=p.hough_max_lines, line_tol_px=p.line_tol_px)
 
@@ -387,7 +380,7 @@ class TaperTip:
     name = "taper_tip"
 
     def __init__(self, params=None, context: RigContext | None = None):
-        p = self.params = _params(type(self), params)
+        p = self.params = validate_params(type(self), params)
         self.cfg = p.wedge_config()
 
     def detect(self, frame: Frame) -> Detection:

@@ -98,10 +98,10 @@ import cv2
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from uibvs_bt.interfaces import Detection, Frame, RigContext
+from uibvs_bt.interfaces import Detection, Frame, RigContext, validate_params
 
 from . import vision_screw_core as sc
-from .vision import HSV, _check_hsv_pair, _params
+from .vision import HSV, _check_hsv_pair
 
 BAND_HSV = ((100, 120, 40), (130, 255, 255))
 HEAD_HSV = ((10, 110, 40), (35, 255, 255))
@@ -213,7 +213,7 @@ class _ToolDetector:
     name = "screwdriver"
 
     def __init__(self, params=None, context: RigContext | None = None):
-        self.params = _params(type(self), params)
+        self.params = validate_params(type(self), params)
         self.cfg = self.params.config()
         self._key = ("tool", repr(self.cfg))
 
@@ -344,7 +344,7 @@ class _ScrewDetector:
     name = "screw"
 
     def __init__(self, params=None, context: RigContext | None = None):
-        self.params = _params(type(self), params)
+        self.params = validate_params(type(self), params)
         self.cfg = self.params.config()
         p = self.params
         self._key = ("screw", repr(self.cfg),

@@ -12,16 +12,9 @@ from typing import Any, Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, PositiveInt
 
-from uibvs_bt.interfaces import Detection, Frame, RigContext
+from uibvs_bt.interfaces import Detection, Frame, RigContext, validate_params
 
 from .world import ProjectiveCamera, ProjectiveWorld, SimClock, stage_world
-
-
-def _params(cls, params):
-    """Accept the factory's Params or a plain mapping (validated), so tests and notebooks are short."""
-    if isinstance(params, cls.Params):
-        return params
-    return cls.Params.model_validate({} if params is None else params)
 
 
 def _seed(params_seed: int | None, context: RigContext) -> int:
@@ -98,7 +91,7 @@ class ProjectiveStageRobot(_WorldRobot):
         accel_counts_s2: float = Field(40000.0, gt=0.0, description="stage acceleration limit per axis (counts/s²)")
 
     def __init__(self, params=None, context: RigContext | None = None):
-        p = _params(type(self), params)
+        p = validate_params(type(self), params)
         context = RigContext() if context is None else context
         world = stage_world(seed=_seed(p.seed, context), noise_px=p.noise_px,
                             camera_angle_deg=p.camera_angle_deg, k1=p.k1, speed_counts_s=p.speed_counts_s,
@@ -123,7 +116,7 @@ class ProjectiveUR10Robot(_WorldRobot):
     def __init__(self, params=None, context: RigContext | None = None):
         from .screwcell import screwdriving_world   # screwcell imports this module
 
-        p = _params(type(self), params)
+        p = validate_params(type(self), params)
         context = RigContext() if context is None else context
         arm_kw = {k: getattr(p, k) for k in ("tool_speed_limits", "tool_accel_limits") if getattr(p, k) is not None}
         world = screwdriving_world(seed=_seed(p.seed, context), noise_px=p.noise_px,
@@ -165,13 +158,13 @@ class ProjectiveCameraPlugin(ProjectiveCamera):
         return isinstance(world, ProjectiveWorld)
 
     def __init__(self, params=None, context: RigContext | None = None):
-        p = _params(type(self), params)
+        p = validate_params(type(self), params)
         context = RigContext() if context is None else context
         world = context.shared.get("world")
         if world is None or not self.accepts(world):
             raise ValueError(f"{self.kind} camera: no {self.kind} world in this rig; list a {self.kind} "
                              f"robot ({self.robots_hint}) before the cameras")
-        role = context.shared.get("role")
+        role = context.role
         view = p.view if p.view is not None else role
         if view is None:
             raise ValueError(f"{self.kind} camera: no `view` given and no role name to use; set `view` to "
@@ -221,7 +214,7 @@ class ProjectedPointDetector:
         points: list[str] = Field(..., min_length=1, description="names of the world points to report, in order")
 
     def __init__(self, params=None, context: RigContext | None = None):
-        p = _params(type(self), params)
+        p = validate_params(type(self), params)
         self.points = list(p.points)
         _check_names(self.points, context)
 
@@ -242,7 +235,7 @@ class ProjectedAxisDetector:
         to_point: str = Field(..., description="name of the axis end point (points[1]); angle = atan2(dv, du)")
 
     def __init__(self, params=None, context: RigContext | None = None):
-        p = _params(type(self), params)
+        p = validate_params(type(self), params)
         self.names = [p.from_point, p.to_point]
         _check_names(self.names, context)
 

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 from pydantic import BaseModel, ConfigDict, Field, PositiveInt
 
-from uibvs_bt.interfaces import Frame, RigContext
+from uibvs_bt.interfaces import Frame, RigContext, validate_params
 
-from .plugins import ProjectiveCameraPlugin, _params, _seed, _WorldRobot
+from .plugins import ProjectiveCameraPlugin, _seed, _WorldRobot
 
 # The rendering stack (pybullet) is imported when a rendered rig is built, not when the registry
 # lists plugins.
@@ -44,7 +44,7 @@ class RenderedDissectorRobot(_WorldRobot):
                                                                          "as possible")
 
     def __init__(self, params=None, context: RigContext | None = None):
-        p = _params(type(self), params)
+        p = validate_params(type(self), params)
         context = RigContext() if context is None else context
         from .dissector import dissector_world
         world = dissector_world(scene=p.scene, seed=_seed(p.seed, context), image_size=tuple(p.image_size),

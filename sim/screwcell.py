@@ -32,10 +32,10 @@ from typing import Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, PositiveInt, model_validator
 
-from uibvs_bt.interfaces import RigContext
+from uibvs_bt.interfaces import RigContext, validate_params
 
 from .camera import PinholeCamera, rotation_about_axis
-from .plugins import _params, _seed, _WorldRobot
+from .plugins import _seed, _WorldRobot
 from .scene_file import SCENES_DIR, load_scene_file
 from .setups import UR10_HOME_Q, UR10_WORK_CENTER_W
 from .ur10 import UR10Arm, angles_from_axis
@@ -828,7 +828,7 @@ class RenderedUR10Robot(_WorldRobot):
                                                                          "as possible")
 
     def __init__(self, params=None, context: RigContext | None = None):
-        p = _params(type(self), params)
+        p = validate_params(type(self), params)
         context = RigContext() if context is None else context
         arm_kw = {k: getattr(p, k) for k in ("tool_speed_limits", "tool_accel_limits") if getattr(p, k) is not None}
         world = screwcell_world(scene=p.scene, seed=_seed(p.seed, context), image_size=tuple(p.image_size),

@@ -51,7 +51,7 @@ def test_shipped_weights_locate_keypoints_in_fresh_renders(fresh, key):
 
 def test_detect_batch_equals_single_frames_and_role_names_the_keypoint(fresh):
     ds = fresh["nominal"]
-    det = LearnedKeypoint({}, RigContext(shared={"role": "blade_centre"}))
+    det = LearnedKeypoint({}, RigContext(role="blade_centre"))
     assert det.keypoint == "blade_centre"
     frames = [Frame("overhead", 0, 0.0, ds.images[0]), Frame("side", 0, 0.0, ds.images[1])]
     both = det.detect_batch(frames)

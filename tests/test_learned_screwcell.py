@@ -140,7 +140,7 @@ def test_windowed_keypoints_need_near_and_name_their_screw(fresh):
     with pytest.raises(ValueError, match="cannot mix windowed"):
         LearnedAxis({"weights": WEIGHTS, "from_keypoint": "tool_tip", "near": NEAR2})
     # the rig role screw2_head names the windowed keypoint screw_head
-    det = LearnedKeypoint({"weights": WEIGHTS, "near": NEAR2}, RigContext(shared={"role": "screw2_head"}))
+    det = LearnedKeypoint({"weights": WEIGHTS, "near": NEAR2}, RigContext(role="screw2_head"))
     assert det.keypoint == "screw_head"
     img = fresh["nominal"].images[0]
     d = det.detect(Frame("front", 0, 0.0, img))

@@ -373,9 +373,9 @@ def test_plugins_build_a_rendered_rig():
     assert world.seed == 2 and robot.speed_limits().tolist() == [6000.0] * 3
     cams = {}
     for role in ("overhead", "side"):
-        ctx.shared["role"] = role
+        ctx.role = role
         cams[role] = RenderedCameraPlugin({}, ctx)
-    ctx.shared["role"] = "top"
+    ctx.role = "top"
     cams["top"] = RenderedCameraPlugin({"view": "overhead"}, ctx)
     frame = cams["side"].grab()
     assert isinstance(cams["side"], Camera) and isinstance(frame, Frame)
@@ -387,9 +387,9 @@ def test_plugins_build_a_rendered_rig():
     assert cams["side"].grab().index == frame.index + 1
     with pytest.raises(ValidationError):
         RenderedDissectorRobot({"noise": 1.0}, RigContext())
-    ctx.shared["role"] = "nope"
+    ctx.role = "nope"
     with pytest.raises(ValueError, match="available: overhead, side"):
         RenderedCameraPlugin({}, ctx)
     with pytest.raises(ValueError, match="no rendered world"):
-        RenderedCameraPlugin({}, RigContext(shared={"role": "side"}))
+        RenderedCameraPlugin({}, RigContext(role="side"))
     world.close()

@@ -251,13 +251,13 @@ def test_ur10_robot_plugin_spins():
 
 def test_camera_plugin_uses_role_and_fails_clearly():
     with pytest.raises(ValueError, match="no projective world.*before the cameras"):
-        ProjectiveCameraPlugin({}, RigContext(shared={"role": "overhead"}))
+        ProjectiveCameraPlugin({}, RigContext(role="overhead"))
     ctx = RigContext(seed=1)
     ProjectiveStageRobot({}, ctx)
-    ctx.shared["role"] = "side"
+    ctx.role = "side"
     cam = ProjectiveCameraPlugin({}, ctx)
     assert isinstance(cam, Camera) and cam.name == "side" and cam.view == "side"
-    ctx.shared["role"] = "top_view"
+    ctx.role = "top_view"
     cam = ProjectiveCameraPlugin({"view": "overhead"}, ctx)             # role name labels the frames
     f = cam.grab()
     assert f.camera == "top_view" and set(f.projections) == set(STAGE_POINTS)
@@ -265,7 +265,7 @@ def test_camera_plugin_uses_role_and_fails_clearly():
         ProjectiveCameraPlugin({}, ctx)
     with pytest.raises(ValueError, match="available"):
         ProjectiveCameraPlugin({"view": "front"}, ctx)
-    del ctx.shared["role"]
+    ctx.role = None
     with pytest.raises(ValueError, match="no `view` given"):
         ProjectiveCameraPlugin({}, ctx)
 
@@ -273,7 +273,7 @@ def test_camera_plugin_uses_role_and_fails_clearly():
 def test_point_detector_found_not_found_and_unknown_names():
     ctx = RigContext(seed=5)
     ProjectiveStageRobot({"noise_px": 0.2}, ctx)
-    ctx.shared["role"] = "side"
+    ctx.role = "side"
     cam = ProjectiveCameraPlugin({}, ctx)
     det = ProjectedPointDetector({"points": ["tool_tip", "tool_shadow"]}, ctx)
     d = det.detect(cam.grab())

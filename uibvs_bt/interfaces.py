@@ -55,9 +55,14 @@ class UnitConversions(Protocol):
 class Spinner(Protocol):
     """Optional robot capability: rotate the tool about its own axis (e.g. to drive a screw)."""
 
-    def spin(self, rate_deg_s: float) -> None: ...
+    def spin(self, rate_deg_s: float) -> None:
+        """Turn about the tool axis at rate_deg_s (positive tightens) until told otherwise."""
 
-    def spin_angle_deg(self) -> float: ...
+    def spin_angle_deg(self) -> float:
+        """Accumulated rotation about the tool axis (deg)."""
+
+    def spin_refusal(self) -> str:
+        """Why turning now would not do its job (e.g. the bit is not seated), or "" when it would."""
 
 
 @dataclass
@@ -74,6 +79,8 @@ class Frame:
 
 @runtime_checkable
 class Camera(Protocol):
+    """A source of frames; `name` is the rig role it plays (e.g. "overhead")."""
+
     name: str
 
     def grab(self) -> Frame:
@@ -102,7 +109,15 @@ class Detection:
 
 @runtime_checkable
 class Detector(Protocol):
-    def detect(self, frame: Frame) -> Detection: ...
+    """Finds one feature (a point, several points, or a direction) in a frame.
+
+    A detector may also offer ``detect_batch(frames) -> list[Detection]`` (one result per frame,
+    in order) to look at every camera's frame of a tick at once, e.g. one batched network call;
+    `detect_all` uses it when present.
+    """
+
+    def detect(self, frame: Frame) -> Detection:
+        """The feature in this frame, or ``Detection.not_found(reason)``."""
 
 
 def detect_all(detector: Detector, frames: Sequence[Frame]) -> list[Detection]:
@@ -156,8 +171,17 @@ class RigContext:
     seed: int | None = None
     clock: Any = None
     shared: dict[str, Any] = field(default_factory=dict)
+    role: str | None = None        # the rig role of the plugin being built (e.g. "side")
 
     def ground_truth(self) -> dict[str, Any] | None:
         world = self.shared.get("world")
         fn = getattr(world, "ground_truth", None)
         return fn() if fn else None
+
+
+def validate_params(factory, params):
+    """A factory's `Params` from an instance or a plain mapping (validated), so plugins, tests and
+    notebooks can pass either."""
+    if isinstance(params, factory.Params):
+        return params
+    return factory.Params.model_validate({} if params is None else params)

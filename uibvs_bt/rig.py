@@ -165,7 +165,7 @@ def build_rig(spec: RigSpec, registry: Registry, seed: int | None = None) -> tup
     ctx.shared["frame_rate_hz"] = spec.frame_rate_hz
 
     def make(b: PluginBinding):
-        ctx.shared["role"] = b.role
+        ctx.role = b.role
         factory = registry.get(b.kind, b.plugin).factory
         try:
             return factory(b.params, ctx)
@@ -176,6 +176,6 @@ def build_rig(spec: RigSpec, registry: Registry, seed: int | None = None) -> tup
     robot = make(spec.robot)
     cameras = {role: make(b) for role, b in spec.cameras.items()}
     detectors = {role: make(b) for role, b in spec.detectors.items()}
-    ctx.shared.pop("role", None)
+    ctx.role = None
     clock = ctx.clock or WallClock(1.0 / spec.frame_rate_hz)
     return Rig(spec.name, robot, cameras, detectors, clock, ctx.ground_truth), ctx
