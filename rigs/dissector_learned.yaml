@@ -8,10 +8,13 @@ description: >
   As the tip moves, the learned tip's error along the forceps varies with a std of ~0.4-0.5 px
   (OpenCV's taper_tip: 0.16-0.26 px; python benchmarks/learned_inference.py --jitter), so a servo
   does not settle within the task's 0.2 px: this rig sets the point servo tolerance to 0.5 px
-  (task_params).
+  and judges convergence on the error averaged over 10 frames instead of 3 (task_params): with 3,
+  whether the servo settled or stalled depended on the last bits of the network's output, i.e. on
+  the CPU's kernels.
 frame_rate_hz: 30
 task_params:
   tolerance_px: 0.5           # point servo tolerance per camera, matched to the learned tip's jitter
+  settle_ticks: 10            # average the error over 10 frames (jitter / sqrt(10)) before converging
 robot:
   plugin: rendered_dissector
   params: {image_size: [320, 240], speed_counts_s: 4000, noise_std: 0.0, blur_sigma: 0.0}

@@ -9,6 +9,7 @@ rig: ../rigs/dissector_rendered.yaml
 params:
   speed: 4000                 # servo speed per axis, counts/s (2000 counts = 1 mm)
   tolerance_px: 0.2           # point servo tolerance per camera
+  settle_ticks: 3             # frames over which the point servo's error is averaged before it counts as converged
   lost_ticks: 30              # frames a servo may coast on its last step while a feature is unseen
   tray_offset: {x: -6400, y: 5000, z: -1000}   # counts from the blade centre to ~2 mm above a free tray area
   shadow_stop_px: 8           # tip-to-shadow distance (side image px, ~0.7 mm at 320x240) where the tray
@@ -28,6 +29,7 @@ subtrees:
               goal: "{goal}"
               jacobian: "{J}"
               tolerance_px: "${tolerance_px}"
+              settle_ticks: "${settle_ticks}"
               speed: "${speed}"
               goal_detector: "${goal_detector}"     # the goal follows a camera that is bumped
               lost_ticks: "${lost_ticks}"

@@ -43,7 +43,7 @@ def test_learned_rig_calibrates_with_the_rig_file_only(tmp_path):
     run = calibrate_once(DEFAULT_TASK, rig, seed=3, speed_mm_s=2.0, out=tmp_path)
     assert run.status == "succeeded", run.reason
     task = yaml.safe_load(open(f"{run.run_dir}/task.yaml"))
-    assert task["params_from_rig"] == {"tolerance_px": 0.5}
+    assert task["params_from_rig"] == {"tolerance_px": 0.5, "settle_ticks": 10}
     for label, err in run.errors_mm.items():
         dist = float(np.sqrt(np.nansum(np.square(err))))
         print(f"\n{label}: error {dist * 1000:.1f} µm ({err})")
