@@ -1,9 +1,13 @@
-"""Run records: the folder each behavior-tree run leaves behind (see recorder.py for the layout).
+"""Run records: the folder each behavior-tree run leaves behind (layout in layout.py).
 
-`make_plots` is loaded on first use so importing the recorder does not pay for matplotlib.
+writer.py writes it, reader.py reads it back, report.py and plots.py turn it into text and
+figures, frames.py draws detections on camera frames. `make_plots` is loaded on first use so
+importing the recorder does not pay for matplotlib.
 """
-from .recorder import (EVENTS_FILE, FINAL_STATUSES, GROUND_TRUTH_FILE, RESULT_FILE, TICKS_FILE,
-                       RunData, RunRecorder, load_run, new_run_dir, reproduce_command, summarize)
+from .layout import EVENTS_FILE, FINAL_STATUSES, GROUND_TRUTH_FILE, RESULT_FILE, TICKS_FILE
+from .reader import RunData, load_run
+from .report import reproduce_command, summarize
+from .writer import RunRecorder, new_run_dir
 
 __all__ = ["new_run_dir", "RunRecorder", "RunData", "load_run", "summarize", "reproduce_command", "make_plots",
            "RESULT_FILE", "TICKS_FILE", "EVENTS_FILE", "GROUND_TRUTH_FILE", "FINAL_STATUSES"]

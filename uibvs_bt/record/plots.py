@@ -17,7 +17,7 @@ import numpy as np  # noqa: E402
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
-from .recorder import RunData, load_run  # noqa: E402
+from .reader import RunData, load_run  # noqa: E402
 
 __all__ = ["make_plots"]
 

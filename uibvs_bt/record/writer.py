@@ -1,13 +1,4 @@
-"""The run folder: everything one behavior-tree run leaves behind.
-
-Layout of a run folder::
-
-    task.yaml rig.yaml meta.yaml   inputs, written once (write_inputs)
-    ticks.csv                      one row per servo tick (buffered)
-    events.jsonl                   tree status changes, one JSON object per line (unbuffered)
-    result.yaml                    status, stored results, summary (rewritten atomically)
-    ground_truth.yaml              simulation only: true positions of the stored points
-    plots/*.png                    made by finish()
+"""Writing the run folder: everything one behavior-tree run leaves behind (layout: layout.py).
 
 Every file is readable at any moment of the run, so a run that is interrupted or crashes
 half-way still documents what it did and keeps every result stored so far.
@@ -19,41 +10,27 @@ import csv
 import datetime as _dt
 import io
 import json
-import math
 import os
 import platform
 import re
-import shlex
 import sys
 import tempfile
 import threading
 import time
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
 
 import numpy as np
 import yaml
 
-__all__ = ["new_run_dir", "RunRecorder", "RunData", "load_run", "summarize",
+from .layout import (EVENTS_FILE, FINAL_STATUSES, GROUND_TRUTH_FILE, RESULT_FILE, TICKS_FILE,
+                     column_name)
+
+__all__ = ["new_run_dir", "RunRecorder",
            "RESULT_FILE", "TICKS_FILE", "EVENTS_FILE", "GROUND_TRUTH_FILE", "FINAL_STATUSES"]
 
-RESULT_FILE = "result.yaml"
-TICKS_FILE = "ticks.csv"
-EVENTS_FILE = "events.jsonl"
-GROUND_TRUTH_FILE = "ground_truth.yaml"
-FINAL_STATUSES = ("succeeded", "failed", "interrupted", "error")
-
-# Columns that are text in ticks.csv; every other column is numeric.
-_TEXT_COLUMNS = ("leaf", "features", "goal")
 # Keys of a stored entry that `extra` may not replace (they carry the result itself).
 _RESERVED_STORE_KEYS = ("values", "units", "time_s")
-
-
-def _column(name: str, unit: str) -> str:
-    """Column name with its unit, so a CSV read on its own still says what the numbers mean."""
-    return f"{name}_{unit}" if unit else name
-
 
 def _plain(obj: Any) -> Any:
     """Turn numpy scalars/arrays, tuples, paths ... into plain YAML-safe data.
@@ -167,7 +144,7 @@ class RunRecorder:
         self._perf_start = time.perf_counter()
         self._finished = False
 
-        coord_cols = [_column(n, u) for n, u in zip(names, units)]
+        coord_cols = [column_name(n, u) for n, u in zip(names, units)]
         self.columns = (["time_s", "tick", "leaf"] + coord_cols
                         + ["target_" + c for c in coord_cols]
                         + ["error_px", "error_deg", "condition", "features", "goal"])
@@ -385,212 +362,3 @@ class RunRecorder:
 
     def _write_result_locked(self) -> None:
         _atomic_write_text(self._dir / RESULT_FILE, _dump_yaml(self._result))
-
-
-# ====================================================================== reading back
-@dataclass
-class RunData:
-    """A run folder read back. `ticks` maps column -> np.ndarray (numeric) or list[str] (text)."""
-
-    run_dir: Path
-    result: dict
-    ticks: dict[str, Any]
-    events: list[dict]
-    meta: dict
-    ground_truth: dict | None
-    task: dict | None = None
-    rig: dict | None = None
-    coordinates: dict[str, str] = field(default_factory=dict)  # name -> unit, in order
-    columns: list[str] = field(default_factory=list)           # ticks.csv header
-    skipped_rows: int = 0                                       # damaged rows left out
-
-    @property
-    def coordinate_columns(self) -> list[str]:
-        return [_column(n, u) for n, u in self.coordinates.items()]
-
-    @property
-    def n_ticks(self) -> int:
-        return len(self.ticks.get("time_s", ()))
-
-
-def _read_yaml(path: Path) -> Any:
-    if not path.exists():
-        return None
-    with open(path, encoding="utf-8") as f:
-        return yaml.safe_load(f)
-
-
-def _read_ticks(path: Path) -> tuple[list[str], dict[str, Any], int]:
-    """Parse ticks.csv, dropping rows that do not parse (e.g. a line cut by a killed process)."""
-    if not path.exists():
-        return [], {}, 0
-    with open(path, newline="", encoding="utf-8") as f:
-        rows = list(csv.reader(f))
-    if not rows:
-        return [], {}, 0
-    header, body = rows[0], rows[1:]
-    text_idx = [i for i, c in enumerate(header) if c in _TEXT_COLUMNS]
-    num_idx = [i for i, c in enumerate(header) if c not in _TEXT_COLUMNS]
-    numeric: list[list[float]] = []
-    text: list[list[str]] = []
-    skipped = 0
-    for row in body:
-        if len(row) != len(header):
-            skipped += 1
-            continue
-        try:
-            numeric.append([float(row[i]) if row[i] != "" else math.nan for i in num_idx])
-        except ValueError:
-            skipped += 1
-            continue
-        text.append([row[i] for i in text_idx])
-    ticks: dict[str, Any] = {}
-    num = np.array(numeric, dtype=float).reshape(len(numeric), len(num_idx))
-    for j, i in enumerate(num_idx):
-        ticks[header[i]] = num[:, j]
-    if "tick" in ticks and np.all(np.isfinite(ticks["tick"])):
-        ticks["tick"] = ticks["tick"].astype(np.int64)
-    for j, i in enumerate(text_idx):
-        ticks[header[i]] = [t[j] for t in text]
-    return header, ticks, skipped
-
-
-def _read_events(path: Path) -> list[dict]:
-    if not path.exists():
-        return []
-    events = []
-    with open(path, encoding="utf-8") as f:
-        for line in f:
-            line = line.strip()
-            if not line:
-                continue
-            try:
-                events.append(json.loads(line))
-            except json.JSONDecodeError:  # a line cut short by a killed process
-                continue
-    return events
-
-
-def load_run(run_dir: Path | str) -> RunData:
-    """Read a run folder, complete or not; missing files give empty values, not errors."""
-    run_dir = Path(run_dir)
-    if not run_dir.is_dir():
-        raise FileNotFoundError(f"no run folder at {run_dir}")
-    result = _read_yaml(run_dir / RESULT_FILE) or {}
-    header, ticks, skipped = _read_ticks(run_dir / TICKS_FILE)
-    coords = result.get("coordinates")
-    if isinstance(coords, dict) and coords:
-        coordinates = {str(k): str(v or "") for k, v in coords.items()}
-    elif len(header) >= 7:
-        # No record of names/units: fall back to the header layout (3 + m + m + 4 columns).
-        m = (len(header) - 7) // 2
-        coordinates = {c: "" for c in header[3:3 + m]}
-    else:
-        coordinates = {}
-    return RunData(
-        run_dir=run_dir,
-        result=result,
-        ticks=ticks,
-        events=_read_events(run_dir / EVENTS_FILE),
-        meta=_read_yaml(run_dir / "meta.yaml") or {},
-        ground_truth=_read_yaml(run_dir / GROUND_TRUTH_FILE),
-        task=_read_yaml(run_dir / "task.yaml"),
-        rig=_read_yaml(run_dir / "rig.yaml"),
-        coordinates=coordinates,
-        columns=header,
-        skipped_rows=skipped,
-    )
-
-
-def _truth_for(label: str, points: dict) -> tuple[str, dict] | None:
-    """Truth for a stored label; ``home#2`` falls back to the truth of ``home``."""
-    if label in points:
-        return label, points[label]
-    base = label.split("#", 1)[0]
-    if base in points:
-        return base, points[base]
-    return None
-
-
-def _g(x: Any) -> str:
-    return "—" if x is None else f"{x:.6g}" if isinstance(x, (int, float)) else str(x)
-
-
-def reproduce_command(meta: dict) -> str | None:
-    """The `uibvs …` command line of a run with its seed made explicit, or None when the run did
-    not come from the command line (a study, a test)."""
-    argv, seed = list(meta.get("command_line") or []), meta.get("seed")
-    if not argv or argv[0] != "uibvs" or seed is None:
-        return None
-    kept, skip = [], False
-    for arg in argv:
-        if skip:
-            skip = False
-        elif arg == "--seed":
-            skip = True
-        elif not arg.startswith("--seed="):
-            kept.append(arg)
-    return shlex.join(kept + ["--seed", str(seed)])
-
-
-def summarize(run_dir: Path | str) -> str:
-    """Human-readable report of a run folder (what `uibvs report RUN_DIR` prints)."""
-    run = load_run(run_dir)
-    res = run.result
-    summ = res.get("summary") or {}
-    lines = [f"run:      {run.run_dir}",
-             f"status:   {res.get('status', 'unknown')}"]
-    if res.get("reason"):
-        lines.append(f"reason:   {res['reason']}")
-    times = run.ticks.get("time_s")
-    span = ""
-    if times is not None and len(times):
-        span = f" (run clock {times[0]:.6g} .. {times[-1]:.6g} s)"
-    lines.append(f"duration: {_g(summ.get('duration_s'))} s wall{span}")
-    lines.append(f"ticks:    {run.n_ticks}" + (f" ({run.skipped_rows} damaged rows skipped)"
-                                               if run.skipped_rows else ""))
-    lines.append(f"events:   {len(run.events)}")
-    seed = run.meta.get("seed", res.get("seed"))
-    if seed is not None:
-        drawn = " (drawn: no --seed was given)" if run.meta.get("seed_source") == "drawn" else ""
-        lines.append(f"seed:     {seed}{drawn}")
-        again = reproduce_command(run.meta)
-        if again:
-            lines.append(f"again:    {again}")
-    if summ.get("plot_error"):
-        lines.append(f"plots:    FAILED: {summ['plot_error']}")
-
-    stored = res.get("stored") or {}
-    points = ((run.ground_truth or {}).get("points") or {}) if isinstance(run.ground_truth, dict) else {}
-    if not stored:
-        lines.append("stored:   (nothing)")
-    else:
-        lines.append("stored:")
-    for label, entry in stored.items():
-        values = entry.get("values") or {}
-        units = entry.get("units") or {}
-        vals = ", ".join(f"{k}={_g(v)} {units.get(k, '')}".rstrip() for k, v in values.items())
-        when = f"  at t={_g(entry.get('time_s'))} s" if entry.get("time_s") is not None else ""
-        lines.append(f"  {label}: {vals}{when}")
-        found = _truth_for(label, points)
-        if found is None:
-            continue
-        truth_label, truth = found
-        t_vals = (truth or {}).get("values") or {}
-        t_units = (truth or {}).get("units") or {}
-        diffs, notes = [], []
-        for k, v in values.items():
-            if k not in t_vals:
-                continue
-            u, tu = units.get(k, ""), t_units.get(k, "")
-            if u and tu and u != tu:
-                notes.append(f"{k}: units differ ({u} vs {tu}), not compared")
-                continue
-            diffs.append((k, float(v) - float(t_vals[k]), u or tu))
-        if diffs:
-            norm = math.sqrt(sum(d * d for _, d, _ in diffs))
-            dtxt = ", ".join(f"d{k}={d:+.6g} {u}".rstrip() for k, d, u in diffs)
-            lines.append(f"    stored - truth[{truth_label}]: {dtxt}; |d|={norm:.6g}")
-        for n in notes:
-            lines.append(f"    {n}")
-    return "\n".join(lines)

@@ -1,0 +1,105 @@
+"""Human-readable reports of a run folder (`uibvs report`) and the command that repeats a run."""
+from __future__ import annotations
+
+import math
+import shlex
+from pathlib import Path
+from typing import Any
+
+from .reader import load_run
+
+__all__ = ["summarize", "reproduce_command"]
+
+
+def _truth_for(label: str, points: dict) -> tuple[str, dict] | None:
+    """Truth for a stored label; ``home#2`` falls back to the truth of ``home``."""
+    if label in points:
+        return label, points[label]
+    base = label.split("#", 1)[0]
+    if base in points:
+        return base, points[base]
+    return None
+
+
+def _g(x: Any) -> str:
+    return "—" if x is None else f"{x:.6g}" if isinstance(x, (int, float)) else str(x)
+
+
+def reproduce_command(meta: dict) -> str | None:
+    """The `uibvs …` command line of a run with its seed made explicit, or None when the run did
+    not come from the command line (a study, a test)."""
+    argv, seed = list(meta.get("command_line") or []), meta.get("seed")
+    if not argv or argv[0] != "uibvs" or seed is None:
+        return None
+    kept, skip = [], False
+    for arg in argv:
+        if skip:
+            skip = False
+        elif arg == "--seed":
+            skip = True
+        elif not arg.startswith("--seed="):
+            kept.append(arg)
+    return shlex.join(kept + ["--seed", str(seed)])
+
+
+def summarize(run_dir: Path | str) -> str:
+    """Human-readable report of a run folder (what `uibvs report RUN_DIR` prints)."""
+    run = load_run(run_dir)
+    res = run.result
+    summ = res.get("summary") or {}
+    lines = [f"run:      {run.run_dir}",
+             f"status:   {res.get('status', 'unknown')}"]
+    if res.get("reason"):
+        lines.append(f"reason:   {res['reason']}")
+    times = run.ticks.get("time_s")
+    span = ""
+    if times is not None and len(times):
+        span = f" (run clock {times[0]:.6g} .. {times[-1]:.6g} s)"
+    lines.append(f"duration: {_g(summ.get('duration_s'))} s wall{span}")
+    lines.append(f"ticks:    {run.n_ticks}" + (f" ({run.skipped_rows} damaged rows skipped)"
+                                               if run.skipped_rows else ""))
+    lines.append(f"events:   {len(run.events)}")
+    seed = run.meta.get("seed", res.get("seed"))
+    if seed is not None:
+        drawn = " (drawn: no --seed was given)" if run.meta.get("seed_source") == "drawn" else ""
+        lines.append(f"seed:     {seed}{drawn}")
+        again = reproduce_command(run.meta)
+        if again:
+            lines.append(f"again:    {again}")
+    if summ.get("plot_error"):
+        lines.append(f"plots:    FAILED: {summ['plot_error']}")
+
+    stored = res.get("stored") or {}
+    points = ((run.ground_truth or {}).get("points") or {}) if isinstance(run.ground_truth, dict) else {}
+    if not stored:
+        lines.append("stored:   (nothing)")
+    else:
+        lines.append("stored:")
+    for label, entry in stored.items():
+        values = entry.get("values") or {}
+        units = entry.get("units") or {}
+        vals = ", ".join(f"{k}={_g(v)} {units.get(k, '')}".rstrip() for k, v in values.items())
+        when = f"  at t={_g(entry.get('time_s'))} s" if entry.get("time_s") is not None else ""
+        lines.append(f"  {label}: {vals}{when}")
+        found = _truth_for(label, points)
+        if found is None:
+            continue
+        truth_label, truth = found
+        t_vals = (truth or {}).get("values") or {}
+        t_units = (truth or {}).get("units") or {}
+        diffs, notes = [], []
+        for k, v in values.items():
+            if k not in t_vals:
+                continue
+            u, tu = units.get(k, ""), t_units.get(k, "")
+            if u and tu and u != tu:
+                notes.append(f"{k}: units differ ({u} vs {tu}), not compared")
+                continue
+            diffs.append((k, float(v) - float(t_vals[k]), u or tu))
+        if diffs:
+            norm = math.sqrt(sum(d * d for _, d, _ in diffs))
+            dtxt = ", ".join(f"d{k}={d:+.6g} {u}".rstrip() for k, d, u in diffs)
+            lines.append(f"    stored - truth[{truth_label}]: {dtxt}; |d|={norm:.6g}")
+        for n in notes:
+            lines.append(f"    {n}")
+    return "\n".join(lines)
