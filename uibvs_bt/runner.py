@@ -102,6 +102,128 @@ class Progress:
             self.stream.flush()
 
 
+class TaskRun:
+    """One run of a task on a rig, from building the rig to the finished run folder.
+
+    A class rather than one long function so that each part of a tick (stop the robot, record
+    status changes, save frames) is a method with a name, sharing the run's state as attributes
+    instead of closures. `run_task` is the public entry; build one with it."""
+
+    def __init__(self, task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | str | None,
+                 seed: int | None, progress: TextIO | None, max_ticks: int | None,
+                 command_line: list[str] | None, run_dir: Path | None, on_tick, save_frames: bool):
+        seed_source = "given" if seed is not None else "drawn"
+        self.seed = int(seed) if seed is not None else draw_seed()
+        self.rig, _ = build_rig(rig_spec, registry, self.seed)
+        self.robot = robot = self.rig.robot
+        self.run_dir = Path(run_dir) if run_dir else new_run_dir(Path(out or "runs"), task.name)
+        self.recorder = RunRecorder(self.run_dir, robot.coordinate_names, robot.coordinate_units)
+        self.recorder.write_inputs(task.as_data(), rig_spec.data,
+                                   {"seed": self.seed, "seed_source": seed_source,
+                                    "command_line": command_line or sys.argv,
+                                    "uibvs_bt": __version__, "task_file": str(task.file),
+                                    "rig_file": str(rig_spec.file) if rig_spec.file else None})
+        truth = self.rig.ground_truth()
+        if truth:
+            self.recorder.set_ground_truth(truth)
+        self.ctx = RunContext(self.rig, store=self.recorder.store)
+        self.root = build_tree(task, registry, self.ctx)
+        self.nodes = list(self.root.iterate())
+        self._last_status = {id(n): Status.INVALID for n in self.nodes}
+        self.bar = Progress(progress)
+        self.max_ticks, self.on_tick, self.save_frames = max_ticks, on_tick, save_frames
+        self.tick = 0
+        self.failure_reason = ""        # the first failing leaf's reason, for the run's reason
+
+    def stop_robot(self, why: str) -> None:
+        """Halt the tree (running leaves stop the robot) and stop the robot ourselves too."""
+        try:
+            self.root.stop(Status.INVALID)
+        finally:
+            self.robot.stop()
+            self.recorder.event(self.rig.clock.now(), "robot", "STOP", f"stop issued: {why}")
+
+    def snapshot(self, leaf_name: str) -> None:
+        """Frames of every camera with every rig detector's result drawn (--save-frames)."""
+        from .record.frames import save_frames as write      # cv2 only when frames are saved
+        cams = tuple(self.rig.cameras)
+        for role in self.rig.detectors:
+            self.ctx.detect(role, cams)
+        stem = f"{self.tick:05d}_{leaf_name.replace(' ', '_').replace('/', '_')}"
+        write(self.run_dir / "frames", stem, self.ctx.tick_frames(), self.ctx.tick_detections())
+
+    def record_events(self, t: float) -> None:
+        """An event for every node whose status changed since the last call."""
+        for n in self.nodes:
+            s = n.status
+            if s != self._last_status[id(n)]:
+                self._last_status[id(n)] = s
+                msg = getattr(n, "reason", "") if s == Status.FAILURE else n.feedback_message
+                if s == Status.FAILURE and getattr(n, "reason", ""):
+                    self.failure_reason = f"{n.name}: {n.reason}"
+                self.recorder.event(t, n.name, s.value, msg or "")
+                if self.save_frames and s in (Status.SUCCESS, Status.FAILURE) and not n.children:
+                    self.snapshot(n.name)
+
+    def step(self) -> tuple[str, str] | None:
+        """Tick the tree once and record it; (status, reason) when the run is over, else None."""
+        self.tick += 1
+        tick, root, ctx = self.tick, self.root, self.ctx
+        ctx.begin_tick(tick)
+        root.tick_once()
+        t = self.rig.clock.now()
+        tel = ctx.telemetry
+        tip = root.tip()
+        leaf = tip.name if tip is not None else ""
+        tel.leaf = leaf
+        self.recorder.tick(t, tick, leaf, self.robot.coordinates(), _vec(tel.target), _vec(tel.features),
+                           _vec(tel.goal), tel.error_px, tel.condition, tel.error_deg)
+        self.record_events(t)
+        self.bar.update(tick, t, leaf, tel.error_px, tel.error_deg)
+        if self.on_tick is not None:
+            self.on_tick(tick, ctx)
+        if root.status == Status.SUCCESS:
+            return "succeeded", ""
+        if root.status == Status.FAILURE:
+            return "failed", self.failure_reason or root.feedback_message or "the tree failed"
+        if self.max_ticks is not None and tick >= self.max_ticks:
+            self.stop_robot(f"tick budget of {self.max_ticks} used up")
+            return "failed", f"tick budget of {self.max_ticks} ticks used up"
+        self.rig.clock.wait_next()
+        return None
+
+    def _loop(self) -> tuple[str, str]:
+        with _Interrupt() as interrupt:
+            while True:
+                if interrupt.requested:
+                    self.stop_robot("interrupted (SIGINT)")
+                    self.record_events(self.rig.clock.now())
+                    return "interrupted", "interrupted by SIGINT; robot stopped"
+                ended = self.step()
+                if ended is not None:
+                    return ended
+
+    def run(self) -> RunResult:
+        """Tick until the tree finishes, fails, is interrupted or errs; the run folder is always
+        finished, whatever happened."""
+        status, reason = "error", ""
+        try:
+            status, reason = self._loop()
+        except Exception as exc:
+            status, reason = "error", f"{type(exc).__name__}: {exc}"
+            try:
+                self.stop_robot(f"error: {reason}")
+            except Exception:
+                self.robot.stop()
+        finally:
+            self.bar.close()
+            summary = {"ticks": self.tick, "sim_time_s": float(self.rig.clock.now())}
+            self.recorder.finish(status, reason, summary)
+        stored = {k: {"values": v.values, "units": v.units} for k, v in self.ctx.stored.items()}
+        return RunResult(status, reason, self.run_dir, self.tick, float(self.rig.clock.now()), stored,
+                         self.seed)
+
+
 def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | str | None = None,
              seed: int | None = None, progress: TextIO | None = sys.stderr,
              max_ticks: int | None = None, command_line: list[str] | None = None,
@@ -112,99 +234,5 @@ def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | 
     result.yaml, so `--seed` that value reproduces the run.
     `save_frames` writes the camera frames with that tick's detections drawn into frames/ each
     time a leaf that looked at the cameras succeeds (e.g. after every detect and servo)."""
-    seed_source = "given" if seed is not None else "drawn"
-    seed = int(seed) if seed is not None else draw_seed()
-    rig, _ = build_rig(rig_spec, registry, seed)
-    robot = rig.robot
-    run_dir = Path(run_dir) if run_dir else new_run_dir(Path(out or "runs"), task.name)
-    recorder = RunRecorder(run_dir, robot.coordinate_names, robot.coordinate_units)
-    recorder.write_inputs(task.as_data(), rig_spec.data,
-                          {"seed": seed, "seed_source": seed_source, "command_line": command_line or sys.argv,
-                           "uibvs_bt": __version__, "task_file": str(task.file),
-                           "rig_file": str(rig_spec.file) if rig_spec.file else None})
-    truth = rig.ground_truth()
-    if truth:
-        recorder.set_ground_truth(truth)
-    ctx = RunContext(rig, store=lambda label, values, units, extra: recorder.store(label, values, units, extra))
-    root = build_tree(task, registry, ctx)
-    nodes = list(root.iterate())
-    last_status = {id(n): Status.INVALID for n in nodes}
-    bar = Progress(progress)
-    status, reason, tick = "error", "", 0
-    failure_reason = ""
-
-    def stop_robot(why: str) -> None:
-        """Halt the tree (running leaves stop the robot) and stop the robot ourselves too."""
-        try:
-            root.stop(Status.INVALID)
-        finally:
-            robot.stop()
-            recorder.event(rig.clock.now(), "robot", "STOP", f"stop issued: {why}")
-
-    def snapshot(leaf_name: str) -> None:
-        """Frames of every camera with every rig detector's result drawn (--save-frames)."""
-        from .record.frames import save_frames as write
-        cams = tuple(rig.cameras)
-        for role in rig.detectors:
-            ctx.detect(role, cams)
-        stem = f"{tick:05d}_{leaf_name.replace(' ', '_').replace('/', '_')}"
-        write(run_dir / "frames", stem, ctx.tick_frames(), ctx.tick_detections())
-
-    def record_events(t: float) -> None:
-        nonlocal failure_reason
-        for n in nodes:
-            s = n.status
-            if s != last_status[id(n)]:
-                last_status[id(n)] = s
-                msg = getattr(n, "reason", "") if s == Status.FAILURE else n.feedback_message
-                if s == Status.FAILURE and getattr(n, "reason", ""):
-                    failure_reason = f"{n.name}: {n.reason}"
-                recorder.event(t, n.name, s.value, msg or "")
-                if save_frames and s in (Status.SUCCESS, Status.FAILURE) and not n.children:
-                    snapshot(n.name)
-
-    try:
-        with _Interrupt() as interrupt:
-            while True:
-                if interrupt.requested:
-                    stop_robot("interrupted (SIGINT)")
-                    record_events(rig.clock.now())
-                    status, reason = "interrupted", "interrupted by SIGINT; robot stopped"
-                    break
-                tick += 1
-                ctx.begin_tick(tick)
-                root.tick_once()
-                t = rig.clock.now()
-                tel = ctx.telemetry
-                tip = root.tip()
-                leaf = tip.name if tip is not None else ""
-                tel.leaf = leaf
-                recorder.tick(t, tick, leaf, robot.coordinates(), _vec(tel.target), _vec(tel.features),
-                              _vec(tel.goal), tel.error_px, tel.condition, tel.error_deg)
-                record_events(t)
-                bar.update(tick, t, leaf, tel.error_px, tel.error_deg)
-                if on_tick is not None:
-                    on_tick(tick, ctx)
-                if root.status == Status.SUCCESS:
-                    status, reason = "succeeded", ""
-                    break
-                if root.status == Status.FAILURE:
-                    status, reason = "failed", failure_reason or root.feedback_message or "the tree failed"
-                    break
-                if max_ticks is not None and tick >= max_ticks:
-                    stop_robot(f"tick budget of {max_ticks} used up")
-                    status, reason = "failed", f"tick budget of {max_ticks} ticks used up"
-                    break
-                rig.clock.wait_next()
-    except Exception as exc:
-        status, reason = "error", f"{type(exc).__name__}: {exc}"
-        try:
-            stop_robot(f"error: {reason}")
-        except Exception:
-            robot.stop()
-    finally:
-        bar.close()
-        summary = {"ticks": tick, "sim_time_s": float(rig.clock.now())}
-        recorder.finish(status, reason, summary)
-    stored = {k: {"values": v.values, "units": v.units} for k, v in ctx.stored.items()}
-    return RunResult(status, reason, run_dir, tick, float(rig.clock.now()), stored, seed)
+    return TaskRun(task, rig_spec, registry, out, seed, progress, max_ticks, command_line, run_dir,
+                   on_tick, save_frames).run()
