@@ -1,4 +1,4 @@
-"""Servo math core (numpy/scipy only): features, Jacobian estimation, control law, servo loop.
+"""Servo math core (numpy/scipy only): features, Jacobian estimation, probe, control law, servo loop.
 
 Vectors in, vectors out: nothing here knows about py_trees, YAML, images or robots, so it can be
 used on its own from a notebook::
@@ -9,10 +9,13 @@ from .controller import (AdaptiveGain, ControllerConfig, ControlStep, Outcome, S
                          damped_pinv, max_step_from_speed)
 from .errors import ProbeError, ServoInputError
 from .features import (ORIENTATION_FORMS, Features, concatenate, distance_feature, energy_form,
-                       orientation_features, point_features, signed_form, wrap_angle)
+                       form_angle, form_magnitude, orientation_features, point_features, signed_form,
+                       wrap_angle)
+from .fit import LineFit, fit_line
 from .jacobian import (ESTIMATORS, BroydenEstimator, CentralDifferenceProbe, JacobianEstimator,
                        LevenbergMarquardtEstimator, RLSEstimator, make_estimator)
 from .loop import LoopTick, Phase, ServoLoop
+from .probe import ProbeStep, ProbeStepper, ProbeWait
 
 __all__ = [
     "AdaptiveGain", "ControllerConfig", "ControlStep", "Outcome", "ServoController", "damped_pinv",
@@ -20,5 +23,6 @@ __all__ = [
     "concatenate", "distance_feature", "energy_form", "orientation_features", "point_features",
     "signed_form", "wrap_angle", "ESTIMATORS", "BroydenEstimator", "CentralDifferenceProbe",
     "JacobianEstimator", "LevenbergMarquardtEstimator", "RLSEstimator", "make_estimator",
-    "LoopTick", "Phase", "ServoLoop",
+    "LoopTick", "Phase", "ServoLoop", "ProbeStep", "ProbeStepper", "ProbeWait", "form_angle",
+    "form_magnitude", "LineFit", "fit_line",
 ]

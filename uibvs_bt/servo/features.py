@@ -125,6 +125,18 @@ ORIENTATION_FORMS: dict[str, Callable[[np.ndarray, np.ndarray, float], np.ndarra
 }
 
 
+def form_magnitude(angle, form: str):
+    """The feature change an angle error of `angle` rad stands for in `form`: the angle itself
+    (signed) or 1 − cos(angle) (energy). Tolerances and thresholds are given in degrees; this is
+    the one place they become feature units."""
+    return angle if form == "signed" else 1 - np.cos(angle)
+
+
+def form_angle(magnitude, form: str):
+    """Inverse of `form_magnitude`: the angle error (rad) a feature magnitude stands for."""
+    return magnitude if form == "signed" else np.arccos(np.clip(1.0 - magnitude, -1.0, 1.0))
+
+
 def orientation_features(angles: Sequence, goal_angles: Sequence, form: str = "signed",
                          names: Sequence[str] | None = None, period: float = 2 * np.pi) -> Features:
     """Orientation features from image angles (radians) per camera; the goal vector is zero.

@@ -14,7 +14,8 @@ import numpy as np
 from .controller import ControlStep, ControllerConfig, Outcome, ServoController
 from .errors import ServoInputError, as_vector
 from .features import Features
-from .jacobian import CentralDifferenceProbe, JacobianEstimator
+from .jacobian import JacobianEstimator
+from .probe import ProbeStep, ProbeStepper
 
 
 class Phase(enum.Enum):
@@ -41,8 +42,8 @@ class ServoLoop:
 
     `goal` is f*; `probe_steps` the central-difference step per axis. On STALLED or DIVERGED the
     loop probes J again from where the robot is, up to `max_reinits` times, before giving up.
-    Probes wait until the robot reports it has settled, plus `probe_settle_ticks` frames (for
-    camera latency), before reading the features. With `coast_when_lost`, a tick whose features
+    Probes (a `ProbeStepper`) wait until the robot reports it has settled, plus
+    `probe_settle_ticks` frames (for camera latency), before reading the features. With `coast_when_lost`, a tick whose features
     are incomplete (at most the controller's `lost_ticks` in a row) repeats the last servo step
     instead of stopping: a feature that vanishes while passing an occluder's edge comes back,
     whereas a robot frozen where a camera cannot see the feature stays blind.
@@ -67,9 +68,7 @@ class ServoLoop:
         self.probe_settle_ticks = probe_settle_ticks
         self.reinits = 0
         self._m = m
-        self._probe: CentralDifferenceProbe | None = None
-        self._probe_wait = 0
-        self._probe_missed = 0                       # frames the features were missing at this probe pose
+        self._probe: ProbeStepper | None = None
         self._return_to: np.ndarray | None = None    # after a probe that ended unseen: its centre
         self._prev: tuple[np.ndarray, np.ndarray] | None = None
         self.coast_when_lost = bool(coast_when_lost)
@@ -111,33 +110,22 @@ class ServoLoop:
     def _probe_tick(self, r: np.ndarray, features: Features, settled: bool) -> LoopTick:
         if self._probe is None:
             f0 = features.values if features.complete else None
-            self._probe = CentralDifferenceProbe(r, self.probe_steps, self.min_feature_change, f0)
-            self._probe_wait = self._probe_missed = 0
+            self._probe = ProbeStepper(r, self.probe_steps, self.min_feature_change,
+                                       self.probe_settle_ticks, self.controller.config.lost_ticks, f0)
             self._return_to = None
             return self._probing("probe move 1", self._probe.next_target())
-        if not settled:
-            self._probe_wait = 0
-            return self._probing("settling")
-        if self._probe_wait < self.probe_settle_ticks:
-            self._probe_wait += 1
+        if self._probe.wait(settled) is not None:
             return self._probing("settling")
         if self._return_to is not None:          # back where the features were seen: servo on
             return self._start_servoing(r, features)
         n = self._probe.moves_recorded + 1
-        if features.complete:
-            self._probe.record(r, features.values)
-        else:
-            # A pose next to an object may hide the tool: wait a few frames (a dropout comes
-            # back), then do without that pose if its axis still has a seen one and r0.
+        step = self._probe.record(r, features)
+        if step in (ProbeStep.WAITING, ProbeStep.LOST):
             why = f"feature not seen during probe move {n} by {', '.join(features.missing)}"
-            self._probe_missed += 1
-            if self._probe_missed <= self.controller.config.lost_ticks:
+            if step is ProbeStep.WAITING:
                 return self._probing(why + " (waiting)")
-            if not self._probe.can_do_without():
-                return LoopTick(Outcome.LOST, Phase.PROBING, None, None, self.reinits, why)
-            self._probe.record_unseen(r)
-        self._probe_wait = self._probe_missed = 0
-        if not self._probe.done:
+            return LoopTick(Outcome.LOST, Phase.PROBING, None, None, self.reinits, why)
+        if step is ProbeStep.NEXT:
             return self._probing(f"probe move {n + 1}", self._probe.next_target())
         J0 = self._probe.jacobian()      # ProbeError propagates: the caller must know why
         self.estimator.reset(J0, self.probe_steps)
