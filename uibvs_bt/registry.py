@@ -8,13 +8,13 @@ from __future__ import annotations
 
 import difflib
 import inspect
-import types
-import typing
 from dataclasses import dataclass, field
 from importlib import metadata
 from typing import Any, Callable, Iterable
 
 from pydantic import BaseModel
+
+from .tree.source import type_label
 
 KINDS = ("leaves", "robots", "cameras", "detectors")
 SINGULAR = {"leaves": "leaf", "robots": "robot", "cameras": "camera", "detectors": "detector"}
@@ -51,34 +51,11 @@ class PluginInfo:
         for name, f in model.model_fields.items():
             if name.startswith("_"):
                 continue
-            type_name = _type_label(f)
+            type_name = type_label(f)
             rows.append({"name": name, "type": type_name, "required": f.is_required(),
                          "default": None if f.is_required() else _jsonable(f.get_default(call_default_factory=True)),
                          "description": f.description or ""})
         return rows
-
-
-def _type_label(f) -> str:
-    """Readable type of a parameter; blackboard ports and rig roles say what they refer to."""
-    for m in f.metadata:
-        if hasattr(m, "direction") and hasattr(m, "type_name"):
-            return f"key {m.direction}: {m.type_name}"
-        if hasattr(m, "kind") and not callable(m):
-            return f"{m.kind[:-1]} role" + ("s" if "list" in str(f.annotation) else "")
-    return _annotation_label(f.annotation)
-
-
-def _annotation_label(ann) -> str:
-    args = typing.get_args(ann)
-    origin = typing.get_origin(ann)
-    if origin is typing.Union or isinstance(ann, types.UnionType):
-        return " | ".join("None" if a is type(None) else _annotation_label(a) for a in args)
-    if origin is typing.Literal:
-        return "one of " + ", ".join(repr(a) for a in args)
-    if origin is not None:
-        name = getattr(origin, "__name__", str(origin))
-        return f"{name}[{', '.join(_annotation_label(a) for a in args)}]"
-    return getattr(ann, "__name__", str(ann))
 
 
 def _jsonable(value):

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+import types
+import typing
 from typing import Any
 
 import yaml
@@ -161,3 +163,28 @@ def key_mark_of(container: Any, key: Any) -> Mark | None:
     if isinstance(container, LDict) and key in container.key_marks:
         return container.key_marks[key]
     return getattr(container, "mark", None)
+
+
+# -- parameter types in messages and tables --------------------------------------------------
+def type_label(f) -> str:
+    """Readable type of a parameter; blackboard ports and rig roles say what they refer to."""
+    for m in f.metadata:
+        if hasattr(m, "direction") and hasattr(m, "type_name"):
+            return f"key {m.direction}: {m.type_name}"
+        if hasattr(m, "kind") and not callable(m):
+            return f"{m.kind[:-1]} role" + ("s" if "list" in str(f.annotation) else "")
+    return annotation_label(f.annotation)
+
+
+def annotation_label(ann) -> str:
+    """A type annotation as users read it, e.g. "float | list[float] | None"."""
+    args = typing.get_args(ann)
+    origin = typing.get_origin(ann)
+    if origin is typing.Union or isinstance(ann, types.UnionType):
+        return " | ".join("None" if a is type(None) else annotation_label(a) for a in args)
+    if origin is typing.Literal:
+        return "one of " + ", ".join(repr(a) for a in args)
+    if origin is not None:
+        name = getattr(origin, "__name__", str(origin))
+        return f"{name}[{', '.join(annotation_label(a) for a in args)}]"
+    return getattr(ann, "__name__", str(ann))

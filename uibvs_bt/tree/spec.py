@@ -28,10 +28,10 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from ..registry import Registry, _type_label, did_you_mean
+from ..registry import Registry, did_you_mean
 from .ports import KEY_PATTERN, ports_of, roles_of, key_name
 from .source import (Diagnostic, InvalidFile, LDict, LList, Mark, key_mark_of, load_yaml_file,
-                     mark_of, plain)
+                     mark_of, plain, type_label)
 
 
 # -- composites and decorators -------------------------------------------------------------------
@@ -202,11 +202,11 @@ def pydantic_diagnostics(exc: ValidationError, model: type[BaseModel], body: Any
         f = model.model_fields.get(top) if isinstance(top, str) else None
         type_error = all(e["type"].endswith(("_type", "_parsing")) for e in errs)
         if f is not None and (len(errs) > 1 or (type_error and len(path) == 1)):
-            expected = _type_label(f)             # e.g. "int", "float | list[float] | None"
+            expected = type_label(f)             # e.g. "int", "float | list[float] | None"
         elif msgs[0].startswith("Input should be "):
             expected = msgs[0][len("Input should be "):].split(", unable to")[0]   # "greater than 0"
         else:
-            expected = _type_label(f) if f is not None else None
+            expected = type_label(f) if f is not None else None
         where = ".".join(str(x) for x in path) or "(all)"
         diags.append(Diagnostic(mark, f"parameter {where!r} of {what}: {'; '.join(msgs)}",
                                 expected=expected, found=repr(errs[0].get("input"))))
