@@ -1,4 +1,8 @@
-"""Turn a validated `TaskSpec` into a py_trees tree bound to a rig."""
+"""Turn a validated `TaskSpec` into a py_trees tree bound to a rig.
+
+Task-file node types map onto py_trees' own composites and decorators; only the timeout is ours,
+because it must run on the rig's clock (simulated time in simulation), not the wall clock.
+"""
 from __future__ import annotations
 
 import py_trees
@@ -6,7 +10,7 @@ from py_trees.common import ParallelPolicy, Status
 
 from ..registry import Registry
 from .context import RunContext
-from .leaves import Leaf, LeafError
+from .leaves import LeafError
 from .source import Diagnostic, InvalidFile
 from .spec import NodeSpec, TaskSpec
 
@@ -30,26 +34,6 @@ class ClockTimeout(py_trees.decorators.Decorator):
         return self.decorated.status
 
 
-class ForceFailure(py_trees.decorators.Decorator):
-    def update(self) -> Status:
-        s = self.decorated.status
-        return Status.FAILURE if s == Status.SUCCESS else s
-
-
-def _check_leaf(leaf: Leaf) -> None:
-    """Catch rig mismatches (axis names) before anything moves."""
-    p = leaf.params
-    for field in ("axes",):
-        if getattr(p, field, None) is not None:
-            leaf.axis_indices(getattr(p, field))
-    if getattr(p, "axis", None) is not None:
-        leaf.axis_indices([p.axis])
-    for field in ("target", "offset"):
-        value = getattr(p, field, None)
-        if isinstance(value, dict) and value:
-            leaf.axis_indices(list(value))
-
-
 def build_tree(task: TaskSpec, registry: Registry, ctx: RunContext) -> py_trees.behaviour.Behaviour:
     """Build the behaviours; raises InvalidFile for leaves that do not fit the rig."""
     diags: list[Diagnostic] = []
@@ -57,10 +41,9 @@ def build_tree(task: TaskSpec, registry: Registry, ctx: RunContext) -> py_trees.
     def build(node: NodeSpec):
         if node.kind == "leaf":
             cls = registry.get("leaves", node.type).factory
-            leaf = cls(node.name, node.params, ctx)
-            leaf.spec = node
+            leaf = cls(node.name, node.params, ctx, spec=node)
             try:
-                _check_leaf(leaf)
+                leaf.check_rig()          # rig mismatches (e.g. axis names) before anything moves
             except LeafError as exc:
                 diags.append(Diagnostic(node.mark, str(exc)))
             return leaf
@@ -85,7 +68,7 @@ def build_tree(task: TaskSpec, registry: Registry, ctx: RunContext) -> py_trees.
         if node.type == "force_success":
             return py_trees.decorators.FailureIsSuccess(node.name, child)
         if node.type == "force_failure":
-            return ForceFailure(node.name, child)
+            return py_trees.decorators.SuccessIsFailure(node.name, child)
         raise AssertionError(f"unhandled node type {node.type}")   # the validator prevents this
 
     root = build(task.root)

@@ -1,0 +1,77 @@
+"""One servo tick on the rig: the part every servo leaf shares, held by composition.
+
+A `ServoDrive` feeds a `ServoLoop` with the robot's coordinates and a source's features, commands
+the loop's targets on the servoed axes, reports telemetry, and after convergence optionally makes
+one final move before waiting for the robot to come to rest. Leaves differ in their source, how
+they report the error and whether they finish with a final move — given to the drive, not
+overridden in a shared base class.
+"""
+from __future__ import annotations
+
+from typing import Callable
+
+import numpy as np
+from py_trees.common import Status
+
+from ...servo import Features, Outcome, ProbeError, ServoInputError, ServoLoop
+from .base import Leaf
+
+# After convergence: robot target for a final move, None to stay, or why the move is refused.
+FinalMove = Callable[[np.ndarray, Features], "np.ndarray | str | None"]
+
+
+class ServoDrive:
+    """Runs `loop` for `leaf` on the robot axes `axes` (indices), one tick per `update()`."""
+
+    def __init__(self, leaf: Leaf, loop: ServoLoop, source, axes: np.ndarray,
+                 report_error: Callable[[float], None], final_move: FinalMove | None = None,
+                 track_goal: Callable[[], None] | None = None):
+        self.leaf, self.loop, self.source, self.axes = leaf, loop, source, axes
+        self.report_error, self.final_move, self.track_goal = report_error, final_move, track_goal
+        self.settling = False               # converged: waiting for the robot to come to rest
+
+    def update(self) -> Status:
+        leaf, loop = self.leaf, self.loop
+        robot = leaf.ctx.robot
+        tel = leaf.ctx.telemetry
+        if self.settling:
+            if robot.is_settled():
+                return leaf.succeed(f"converged, {loop.reinits} re-inits")
+            return leaf.running("converged: settling")
+        r = robot.coordinates()
+        f = self.source.observe()
+        if self.track_goal is not None:
+            self.track_goal()
+        tel.features, tel.goal = f.values, loop.goal
+        try:
+            tick = loop.tick(r[self.axes], f, settled=robot.is_settled())
+        except (ProbeError, ServoInputError) as exc:
+            return leaf.fail(str(exc))
+        if tick.group_errors is not None and np.all(np.isfinite(tick.group_errors)):
+            self.report_error(float(np.max(tick.group_errors)))
+        if tick.control is not None:
+            tel.condition = tick.control.condition
+        if tick.outcome is Outcome.CONVERGED:
+            return self._converged(r, f)
+        if tick.outcome.finished:
+            detail = tick.reason if tick.reason and tick.reason != tick.outcome.value else ""
+            return leaf.fail(f"{tick.outcome.value}: {detail}" if detail else tick.outcome.value)
+        if tick.target is not None:
+            full = r.copy()
+            full[self.axes] = tick.target
+            robot.command(full)
+            tel.target = full
+        return leaf.running(tick.reason or tick.phase.value)
+
+    def _converged(self, r: np.ndarray, f: Features) -> Status:
+        robot = self.leaf.ctx.robot
+        robot.stop()
+        self.settling = True
+        finish = self.final_move(r, f) if self.final_move is not None else None
+        if isinstance(finish, str):
+            return self.leaf.fail(finish)
+        if finish is not None:
+            robot.command(finish)
+            self.leaf.ctx.telemetry.target = finish
+            return self.leaf.running("converged: final move")
+        return self.leaf.running("converged: settling")
