@@ -120,11 +120,18 @@ class Detector(Protocol):
         """The feature in this frame, or ``Detection.not_found(reason)``."""
 
 
+@runtime_checkable
+class BatchDetector(Protocol):
+    """Optional detector capability: every camera's frame of a tick in one call."""
+
+    def detect_batch(self, frames: list[Frame]) -> list[Detection]:
+        """One result per frame, in order."""
+
+
 def detect_all(detector: Detector, frames: Sequence[Frame]) -> list[Detection]:
     """Run a detector on several cameras' frames, batched when the detector supports it."""
-    batch = getattr(detector, "detect_batch", None)
-    if batch is not None:
-        return list(batch(list(frames)))
+    if isinstance(detector, BatchDetector):
+        return list(detector.detect_batch(list(frames)))
     return [detector.detect(f) for f in frames]
 
 

@@ -33,6 +33,8 @@ SECTION_KIND = {"robot": "robots", "cameras": "cameras", "detectors": "detectors
 
 @dataclass
 class PluginBinding:
+    """One rig role bound to a plugin with its validated params (and where it was written)."""
+
     role: str
     kind: str
     plugin: str
@@ -42,6 +44,8 @@ class PluginBinding:
 
 @dataclass
 class RigSpec:
+    """A validated rig file: which plugin plays each role. Built into a `Rig` by `build_rig`."""
+
     name: str
     file: Path | None
     frame_rate_hz: float
@@ -83,6 +87,8 @@ def load_rig(path: Path | str, registry: Registry, overrides: dict[str, Any] | N
 
 
 def validate_rig(doc: dict, registry: Registry, path: Path | None, diags=None) -> RigSpec:
+    """Check a rig document against the registry; raises InvalidFile listing every problem, so
+    one run of `uibvs validate` shows them all."""
     diags = list(diags or [])
     fname = str(path) if path else "<rig>"
     top = getattr(doc, "mark", Mark(fname, 1, 1))

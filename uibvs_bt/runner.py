@@ -31,6 +31,8 @@ EXIT_OK, EXIT_FAILED, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
 
 @dataclass
 class RunResult:
+    """What a run ended with; everything else is in the run folder `run_dir`."""
+
     status: str                    # succeeded | failed | interrupted | error
     reason: str
     run_dir: Path

@@ -19,6 +19,8 @@ from .probe import ProbeStep, ProbeStepper
 
 
 class Phase(enum.Enum):
+    """Where the loop is: probing J, servoing with it, or finished."""
+
     PROBING = "probing"      # central-difference moves to (re-)initialise J
     SERVOING = "servoing"
     DONE = "done"

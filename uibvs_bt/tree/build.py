@@ -1,7 +1,8 @@
 """Turn a validated `TaskSpec` into a py_trees tree bound to a rig.
 
-Task-file node types map onto py_trees' own composites and decorators; only the timeout is ours,
-because it must run on the rig's clock (simulated time in simulation), not the wall clock.
+Task-file node types map onto py_trees' own composites and decorators. The timeout is ours because
+it must run on the rig's clock (simulated time in simulation), not the wall clock; force_failure
+is py_trees' SuccessIsFailure with the run records' messages kept as they were.
 """
 from __future__ import annotations
 
@@ -32,6 +33,19 @@ class ClockTimeout(py_trees.decorators.Decorator):
             self.decorated.stop(Status.INVALID)      # halts the child: leaves stop the robot
             return Status.FAILURE
         return self.decorated.status
+
+
+class ForceFailure(py_trees.decorators.SuccessIsFailure):
+    """py_trees' SuccessIsFailure, except that the decorator keeps its own feedback message.
+
+    py_trees copies the child's message into the decorator's; run records (events.jsonl) have
+    always shown force_failure with its own (empty) message, so they stay as they were."""
+
+    def update(self) -> Status:
+        message = self.feedback_message
+        status = super().update()
+        self.feedback_message = message
+        return status
 
 
 def build_tree(task: TaskSpec, registry: Registry, ctx: RunContext) -> py_trees.behaviour.Behaviour:
@@ -68,7 +82,7 @@ def build_tree(task: TaskSpec, registry: Registry, ctx: RunContext) -> py_trees.
         if node.type == "force_success":
             return py_trees.decorators.FailureIsSuccess(node.name, child)
         if node.type == "force_failure":
-            return py_trees.decorators.SuccessIsFailure(node.name, child)
+            return ForceFailure(node.name, child)
         raise AssertionError(f"unhandled node type {node.type}")   # the validator prevents this
 
     root = build(task.root)

@@ -2,6 +2,11 @@
 
 The blackboard belongs to the run (not the process), so two runs in one process — or two
 trees in one test — never see each other's keys.
+
+Two context objects exist on purpose, one per phase: `uibvs_bt.interfaces.RigContext` is what
+plugins see while the rig is being built (seed, shared world, clock); `RunContext` is what leaves
+see while a task runs (the built `Rig`, blackboard, stored results, per-tick caches). `Rig` itself
+is not a context but the bundle of built services both the runner and the leaves use.
 """
 from __future__ import annotations
 
@@ -34,6 +39,8 @@ class JacobianEstimate:
 
 @dataclass
 class Coordinates:
+    """Robot coordinates by axis name with their units, as store_joints keeps them."""
+
     values: dict[str, float]
     units: dict[str, str]
 

@@ -16,12 +16,16 @@ KEY_PATTERN = re.compile(r"^\{([A-Za-z_][A-Za-z0-9_.]*)\}$")
 
 @dataclass(frozen=True)
 class Port:
+    """Marks a parameter as a blackboard key the leaf reads ("in"), writes ("out") or both."""
+
     direction: str      # "in", "out" or "inout"
     type_name: str      # blackboard value type, e.g. "goal", "jacobian", "coordinates"
 
 
 @dataclass(frozen=True)
 class RoleRef:
+    """Marks a parameter as naming a rig role, so the validator can check the rig has it."""
+
     kind: str           # rig section: "detectors" or "cameras"
 
 
@@ -77,8 +81,10 @@ class LeafParams(BaseModel):
 
 
 def ports_of(model: type[BaseModel]) -> dict[str, Port]:
+    """A Params model's blackboard ports by field name (what the data-flow check reads)."""
     return {name: m for name, f in model.model_fields.items() for m in f.metadata if isinstance(m, Port)}
 
 
 def roles_of(model: type[BaseModel]) -> dict[str, RoleRef]:
+    """A Params model's rig-role references by field name (what the role check reads)."""
     return {name: m for name, f in model.model_fields.items() for m in f.metadata if isinstance(m, RoleRef)}

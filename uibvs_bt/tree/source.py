@@ -14,6 +14,8 @@ import yaml
 
 @dataclass(frozen=True)
 class Mark:
+    """A position in a source file, printed as `file:line:column` so editors can jump to it."""
+
     file: str
     line: int      # 1-based
     column: int    # 1-based
@@ -68,6 +70,8 @@ class LDict(dict):
 
 
 class LList(list):
+    """A YAML list that remembers where it and each item were written."""
+
     mark: Mark
     item_marks: list
 
@@ -134,6 +138,7 @@ def parse_yaml(text: str, file: str) -> tuple[Any, list[Diagnostic]]:
 
 
 def load_yaml_file(path: Path) -> tuple[Any, list[Diagnostic]]:
+    """Parse a file into located data; a file that cannot be read is a diagnostic, not a crash."""
     try:
         text = Path(path).read_text()
     except OSError as exc:
@@ -160,6 +165,7 @@ def mark_of(container: Any, key: Any, default: Mark | None = None) -> Mark | Non
 
 
 def key_mark_of(container: Any, key: Any) -> Mark | None:
+    """Where `key` itself was written (for "unknown key" errors), else the container's mark."""
     if isinstance(container, LDict) and key in container.key_marks:
         return container.key_marks[key]
     return getattr(container, "mark", None)

@@ -123,6 +123,8 @@ class NodeSpec:
 
 @dataclass
 class TaskSpec:
+    """A validated task file: the tree, its parameters as resolved, and where it came from."""
+
     name: str
     file: Path
     root: NodeSpec

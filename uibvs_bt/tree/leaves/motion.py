@@ -51,14 +51,16 @@ class StoreJoints(AxesLeaf):
 class _Move(Leaf):
     """Commands one target when it starts and succeeds once the robot has settled there."""
 
+    _target: np.ndarray | None = None       # set by initialise
+
     def target(self, r: np.ndarray) -> np.ndarray:
         raise NotImplementedError
 
-    def check_rig(self) -> None:
-        for field in ("target", "offset"):
-            value = getattr(self.params, field, None)
-            if isinstance(value, dict) and value:
-                self.axis_indices(list(value))
+    def check_axes(self, *by_axis: dict[str, float] | None) -> None:
+        """Every axis named in these mappings must exist on the robot (LeafError otherwise)."""
+        for values in by_axis:
+            if values:
+                self.axis_indices(list(values))
 
     def initialise(self) -> None:
         r = self.ctx.robot.coordinates().copy()
@@ -75,7 +77,7 @@ class _Move(Leaf):
         return self.running("moving")
 
     def terminate(self, new_status: Status) -> None:
-        if new_status != Status.SUCCESS and hasattr(self, "_target"):
+        if new_status != Status.SUCCESS and self._target is not None:
             self.ctx.robot.stop()
 
     def _apply(self, r: np.ndarray, values: dict[str, float], relative: bool) -> np.ndarray:
@@ -95,6 +97,9 @@ class MoveTo(_Move):
         offset: dict[str, float] = Field(default_factory=dict, description="added after target/start")
         timeout_s: float = Field(60.0, gt=0, description="fail if not arrived by then")
 
+    def check_rig(self) -> None:
+        self.check_axes(self.params.target, self.params.offset)
+
     def target(self, r):
         p = self.params
         if p.start:
@@ -111,6 +116,9 @@ class MoveRelative(_Move):
     class Params(LeafParams):
         offset: dict[str, float] = Field(description="offset per axis name, robot units")
         timeout_s: float = Field(60.0, gt=0, description="fail if not arrived by then")
+
+    def check_rig(self) -> None:
+        self.check_axes(self.params.offset)
 
     def target(self, r):
         return self._apply(r, self.params.offset, relative=True)

@@ -17,6 +17,8 @@ class TurnScrew(Leaf):
         angle_deg: float = Field(720.0, description="total rotation, degrees (sign = direction)")
         rate_deg_s: float = Field(90.0, gt=0, description="rotation speed, deg/s")
 
+    _ok = False             # the robot is a Spinner (set by initialise)
+
     def initialise(self) -> None:
         robot = self.ctx.robot
         self._ok = isinstance(robot, Spinner)
@@ -38,7 +40,7 @@ class TurnScrew(Leaf):
         return self.running(f"turned {turned:.0f}°")
 
     def terminate(self, new_status: Status) -> None:
-        if getattr(self, "_ok", False):
+        if self._ok:
             self.ctx.robot.spin(0.0)
             if new_status != Status.SUCCESS:
                 self.ctx.robot.stop()

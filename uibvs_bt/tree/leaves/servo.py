@@ -23,6 +23,7 @@ class ImageServo(AxesLeaf):
     """Common servo machinery: a ServoLoop fed each tick with the robot coordinates and features."""
 
     feature_kind = "point"
+    _loop: ServoLoop | None = None          # set by initialise; None until the leaf first runs
 
     class Params(ServoParams):
         goal: In("goal") = Field(description="goal key written by detect, e.g. '{home}'")
@@ -55,10 +56,13 @@ class ImageServo(AxesLeaf):
     def report_error(self, worst: float) -> None:
         self.ctx.telemetry.error_px = worst
 
+    def source_options(self) -> dict:
+        """The kind-specific FeatureSource arguments (orientation form, goal points)."""
+        return {}
+
     def make_source(self, goal: Goal | None) -> FeatureSource:
         p = self.params
-        return FeatureSource(self.ctx, p.tool, self._cams, self.feature_kind, goal,
-                             getattr(p, "form", "signed"), getattr(p, "goal_points", None))
+        return FeatureSource(self.ctx, p.tool, self._cams, self.feature_kind, goal, **self.source_options())
 
     def initialise(self) -> None:
         p = self.params
@@ -111,7 +115,7 @@ class ImageServo(AxesLeaf):
         return self._drive.update()
 
     def terminate(self, new_status: Status) -> None:
-        loop = getattr(self, "_loop", None)
+        loop = self._loop
         if loop is None:
             return
         if new_status != Status.SUCCESS:
@@ -132,6 +136,9 @@ class PointServo(ImageServo):
         goal_points: Optional[list[int]] = Field(None, description="which goal points to servo to "
                                                                    "(default: all)")
 
+    def source_options(self) -> dict:
+        return {"goal_points": self.params.goal_points}
+
 
 class OrientationServo(ImageServo):
     """Align the tool's image angle with the goal's in every camera (2 rotations per tool axis)."""
@@ -144,6 +151,9 @@ class OrientationServo(ImageServo):
             "signed", description="feature: wrapped angle error (default) or the paper's energy")
         min_feature_step_deg: float = Field(0.05, ge=0, description="skip J updates for moves "
                                                                     "predicted to turn less than this")
+
+    def source_options(self) -> dict:
+        return {"form": self.params.form}
 
     def tolerance(self) -> float:
         return form_magnitude(np.radians(self.params.tolerance_deg), self.params.form)

@@ -23,6 +23,8 @@ class ShadowServo(Leaf):
     whole descent averages out the detector noise that a Jacobian from a few small steps keeps.
     """
 
+    _loop: ServoLoop | None = None          # set by initialise; None until the leaf first runs
+
     class Params(LeafParams):
         tool: Role("detectors") = Field(description="detector role of the tool tip")
         shadow: Role("detectors") = Field(description="detector role of the tip's shadow")
@@ -95,5 +97,5 @@ class ShadowServo(Leaf):
         return self._drive.update()
 
     def terminate(self, new_status: Status) -> None:
-        if getattr(self, "_loop", None) is not None and new_status != Status.SUCCESS:
+        if self._loop is not None and new_status != Status.SUCCESS:
             self.ctx.robot.stop()
