@@ -86,6 +86,40 @@ def load_rig(path: Path | str, registry: Registry, overrides: dict[str, Any] | N
     return validate_rig(doc, registry, path, diags)
 
 
+def bind_plugin(role: str, kind: str, body: Any, mark: Mark | None, registry: Registry,
+                diags: list[Diagnostic]) -> PluginBinding | None:
+    """One role's `{plugin: ..., params: ...}` checked against the registry: the binding, or None
+    with the problems appended to `diags` (so every role's problems are reported together)."""
+    if not isinstance(body, dict) or "plugin" not in body:
+        diags.append(Diagnostic(mark, f"{role}: expected {{plugin: <name>, params: {{...}}}}",
+                                found=repr(plain(body))))
+        return None
+    for k in body:
+        if k not in ("plugin", "params"):
+            hint = did_you_mean(str(k), ("plugin", "params"))
+            diags.append(Diagnostic(key_mark_of(body, k), f"{role}: unknown key {k!r}",
+                                    expected="plugin, params", found=repr(k),
+                                    hint=f"did you mean {hint!r}?" if hint else None))
+    try:
+        info = registry.get(kind, str(body["plugin"]))
+    except PluginError as exc:
+        diags.append(Diagnostic(mark_of(body, "plugin", mark), str(exc)))
+        return None
+    model = info.params_model
+    params_raw = body.get("params") or {}
+    if model is None:
+        diags.append(Diagnostic(mark, f"plugin {info.name!r} declares no Params model"))
+        return None
+    try:
+        params = model.model_validate(plain(params_raw))
+    except ValidationError as exc:
+        found, _ = pydantic_diagnostics(exc, model, params_raw, mark_of(body, "params", mark),
+                                        f"plugin {info.name!r}")
+        diags.extend(found)
+        return None
+    return PluginBinding(role, kind, info.name, params, mark)
+
+
 def validate_rig(doc: dict, registry: Registry, path: Path | None, diags=None) -> RigSpec:
     """Check a rig document against the registry; raises InvalidFile listing every problem, so
     one run of `uibvs validate` shows them all."""
@@ -104,41 +138,11 @@ def validate_rig(doc: dict, registry: Registry, path: Path | None, diags=None) -
                                 found=repr(rate)))
         rate = 30.0
 
-    def binding(role, kind, body, mark) -> PluginBinding | None:
-        if not isinstance(body, dict) or "plugin" not in body:
-            diags.append(Diagnostic(mark, f"{role}: expected {{plugin: <name>, params: {{...}}}}",
-                                    found=repr(plain(body))))
-            return None
-        for k in body:
-            if k not in ("plugin", "params"):
-                hint = did_you_mean(str(k), ("plugin", "params"))
-                diags.append(Diagnostic(key_mark_of(body, k), f"{role}: unknown key {k!r}",
-                                        expected="plugin, params", found=repr(k),
-                                        hint=f"did you mean {hint!r}?" if hint else None))
-        try:
-            info = registry.get(kind, str(body["plugin"]))
-        except PluginError as exc:
-            diags.append(Diagnostic(mark_of(body, "plugin", mark), str(exc)))
-            return None
-        model = info.params_model
-        params_raw = body.get("params") or {}
-        if model is None:
-            diags.append(Diagnostic(mark, f"plugin {info.name!r} declares no Params model"))
-            return None
-        try:
-            params = model.model_validate(plain(params_raw))
-        except ValidationError as exc:
-            found, _ = pydantic_diagnostics(exc, model, params_raw, mark_of(body, "params", mark),
-                                            f"plugin {info.name!r}")
-            diags.extend(found)
-            return None
-        return PluginBinding(role, kind, info.name, params, mark)
-
     robot = None
     if "robot" not in doc:
         diags.append(Diagnostic(top, "missing 'robot'", expected="robot: {plugin: <name>, params: {...}}"))
     else:
-        robot = binding("robot", "robots", doc["robot"], mark_of(doc, "robot", top))
+        robot = bind_plugin("robot", "robots", doc["robot"], mark_of(doc, "robot", top), registry, diags)
     sections: dict[str, dict[str, PluginBinding]] = {"cameras": {}, "detectors": {}}
     for section in ("cameras", "detectors"):
         body = doc.get(section) or {}
@@ -147,7 +151,7 @@ def validate_rig(doc: dict, registry: Registry, path: Path | None, diags=None) -
                                     found=type(body).__name__))
             continue
         for role, b in body.items():
-            bound = binding(role, section, b, mark_of(body, role, top))
+            bound = bind_plugin(role, section, b, mark_of(body, role, top), registry, diags)
             if bound is not None:
                 sections[section][role] = bound
     if "cameras" not in doc:

@@ -42,6 +42,30 @@ def reproduce_command(meta: dict) -> str | None:
     return shlex.join(kept + ["--seed", str(seed)])
 
 
+def _truth_lines(values: dict, units: dict, truth_label: str, truth: dict | None) -> list[str]:
+    """A stored result against the simulation's truth: the differences per axis and their norm;
+    axes whose units differ are named, not compared."""
+    lines = []
+    t_vals = (truth or {}).get("values") or {}
+    t_units = (truth or {}).get("units") or {}
+    diffs, notes = [], []
+    for k, v in values.items():
+        if k not in t_vals:
+            continue
+        u, tu = units.get(k, ""), t_units.get(k, "")
+        if u and tu and u != tu:
+            notes.append(f"{k}: units differ ({u} vs {tu}), not compared")
+            continue
+        diffs.append((k, float(v) - float(t_vals[k]), u or tu))
+    if diffs:
+        norm = math.sqrt(sum(d * d for _, d, _ in diffs))
+        dtxt = ", ".join(f"d{k}={d:+.6g} {u}".rstrip() for k, d, u in diffs)
+        lines.append(f"    stored - truth[{truth_label}]: {dtxt}; |d|={norm:.6g}")
+    for n in notes:
+        lines.append(f"    {n}")
+    return lines
+
+
 def summarize(run_dir: Path | str) -> str:
     """Human-readable report of a run folder (what `uibvs report RUN_DIR` prints)."""
     run = load_run(run_dir)
@@ -82,24 +106,6 @@ def summarize(run_dir: Path | str) -> str:
         when = f"  at t={_g(entry.get('time_s'))} s" if entry.get("time_s") is not None else ""
         lines.append(f"  {label}: {vals}{when}")
         found = _truth_for(label, points)
-        if found is None:
-            continue
-        truth_label, truth = found
-        t_vals = (truth or {}).get("values") or {}
-        t_units = (truth or {}).get("units") or {}
-        diffs, notes = [], []
-        for k, v in values.items():
-            if k not in t_vals:
-                continue
-            u, tu = units.get(k, ""), t_units.get(k, "")
-            if u and tu and u != tu:
-                notes.append(f"{k}: units differ ({u} vs {tu}), not compared")
-                continue
-            diffs.append((k, float(v) - float(t_vals[k]), u or tu))
-        if diffs:
-            norm = math.sqrt(sum(d * d for _, d, _ in diffs))
-            dtxt = ", ".join(f"d{k}={d:+.6g} {u}".rstrip() for k, d, u in diffs)
-            lines.append(f"    stored - truth[{truth_label}]: {dtxt}; |d|={norm:.6g}")
-        for n in notes:
-            lines.append(f"    {n}")
+        if found is not None:
+            lines.extend(_truth_lines(values, units, *found))
     return "\n".join(lines)
