@@ -1,0 +1,76 @@
+"""The servo core's frame-by-frame probe (shared by ServoLoop and init_jacobian), the line fit of
+the shadow servo's final move, and the orientation-form conversions."""
+import numpy as np
+import pytest
+
+from uibvs_bt.servo import (Features, ProbeError, ProbeStep, ProbeStepper, ProbeWait, fit_line,
+                            form_angle, form_magnitude)
+
+
+def seen(values):
+    values = np.asarray(values, dtype=float)
+    return Features(values, (values.size,), ("cam",))
+
+
+def unseen(size):
+    return Features(np.full(size, np.nan), (size,), ("cam",), ("cam",))
+
+
+def test_stepper_waits_for_the_robot_then_settle_frames():
+    stepper = ProbeStepper([0.0, 0.0], steps=1.0, settle_ticks=2)
+    assert stepper.wait(settled=False) is ProbeWait.MOVING
+    assert stepper.wait(settled=True) is ProbeWait.SETTLING
+    assert stepper.wait(settled=True) is ProbeWait.SETTLING
+    assert stepper.wait(settled=False) is ProbeWait.MOVING      # moved again: start over
+    assert stepper.wait(settled=True) is ProbeWait.SETTLING
+    assert stepper.wait(settled=True) is ProbeWait.SETTLING
+    assert stepper.wait(settled=True) is None
+
+
+def test_stepper_records_every_pose_and_gives_the_central_difference():
+    A = np.array([[2.0, 0.5], [-1.0, 3.0]])
+    stepper = ProbeStepper([1.0, 2.0], steps=[0.5, 0.25], settle_ticks=0)
+    steps = []
+    while (target := stepper.next_target()) is not None:
+        assert stepper.wait(settled=True) is None
+        steps.append(stepper.record(target, seen(A @ target)))
+    assert steps == [ProbeStep.NEXT] * 3 + [ProbeStep.DONE]
+    assert np.allclose(stepper.jacobian(), A)
+
+
+def test_stepper_without_f0_cannot_do_without_an_unseen_pose():
+    stepper = ProbeStepper([0.0], steps=1.0, settle_ticks=0, lost_ticks=1)
+    assert stepper.record(stepper.next_target(), unseen(2)) is ProbeStep.WAITING
+    assert stepper.record(stepper.next_target(), unseen(2)) is ProbeStep.LOST
+
+
+def test_stepper_with_f0_falls_back_to_a_one_sided_difference():
+    stepper = ProbeStepper([0.0], steps=1.0, settle_ticks=0, lost_ticks=0, f0=[0.0, 0.0])
+    assert stepper.record(stepper.next_target(), seen([4.0, 2.0])) is ProbeStep.NEXT
+    assert stepper.record(stepper.next_target(), unseen(2)) is ProbeStep.DONE
+    assert np.allclose(stepper.jacobian(), [[4.0], [2.0]])
+
+
+def test_stepper_reports_an_axis_that_barely_changed_the_features():
+    stepper = ProbeStepper([0.0], steps=1.0, min_feature_change=1.0, settle_ticks=0)
+    while (target := stepper.next_target()) is not None:
+        stepper.record(target, seen([0.01 * target[0]]))
+    with pytest.raises(ProbeError, match="axis 0"):
+        stepper.jacobian()
+
+
+def test_fit_line_finds_the_zero_crossing_and_its_residual():
+    x = np.array([10.0, 8.0, 6.0, 4.0, 2.0])
+    line = fit_line(x, 3.0 * x - 3.0)
+    assert line.slope == pytest.approx(3.0) and line.offset == pytest.approx(-3.0)
+    assert line.zero == pytest.approx(1.0) and line.rms == pytest.approx(0.0, abs=1e-9)
+    noisy = fit_line(x, 3.0 * x - 3.0 + np.array([0.5, -0.5, 0.5, -0.5, 0.5]))
+    assert noisy.rms > 0.4
+
+
+@pytest.mark.parametrize("form", ["signed", "energy"])
+def test_form_angle_inverts_form_magnitude(form):
+    angle = np.radians(0.7)
+    assert form_angle(form_magnitude(angle, form), form) == pytest.approx(angle)
+    assert form_magnitude(angle, "signed") == angle
+    assert form_magnitude(angle, "energy") == pytest.approx(1 - np.cos(angle))
