@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+import types
+import typing
 from typing import Any
 
 import yaml
@@ -12,6 +14,8 @@ import yaml
 
 @dataclass(frozen=True)
 class Mark:
+    """A position in a source file, printed as `file:line:column` so editors can jump to it."""
+
     file: str
     line: int      # 1-based
     column: int    # 1-based
@@ -66,6 +70,8 @@ class LDict(dict):
 
 
 class LList(list):
+    """A YAML list that remembers where it and each item were written."""
+
     mark: Mark
     item_marks: list
 
@@ -132,6 +138,7 @@ def parse_yaml(text: str, file: str) -> tuple[Any, list[Diagnostic]]:
 
 
 def load_yaml_file(path: Path) -> tuple[Any, list[Diagnostic]]:
+    """Parse a file into located data; a file that cannot be read is a diagnostic, not a crash."""
     try:
         text = Path(path).read_text()
     except OSError as exc:
@@ -158,6 +165,32 @@ def mark_of(container: Any, key: Any, default: Mark | None = None) -> Mark | Non
 
 
 def key_mark_of(container: Any, key: Any) -> Mark | None:
+    """Where `key` itself was written (for "unknown key" errors), else the container's mark."""
     if isinstance(container, LDict) and key in container.key_marks:
         return container.key_marks[key]
     return getattr(container, "mark", None)
+
+
+# -- parameter types in messages and tables --------------------------------------------------
+def type_label(f) -> str:
+    """Readable type of a parameter; blackboard ports and rig roles say what they refer to."""
+    for m in f.metadata:
+        if hasattr(m, "direction") and hasattr(m, "type_name"):
+            return f"key {m.direction}: {m.type_name}"
+        if hasattr(m, "kind") and not callable(m):
+            return f"{m.kind[:-1]} role" + ("s" if "list" in str(f.annotation) else "")
+    return annotation_label(f.annotation)
+
+
+def annotation_label(ann) -> str:
+    """A type annotation as users read it, e.g. "float | list[float] | None"."""
+    args = typing.get_args(ann)
+    origin = typing.get_origin(ann)
+    if origin is typing.Union or isinstance(ann, types.UnionType):
+        return " | ".join("None" if a is type(None) else annotation_label(a) for a in args)
+    if origin is typing.Literal:
+        return "one of " + ", ".join(repr(a) for a in args)
+    if origin is not None:
+        name = getattr(origin, "__name__", str(origin))
+        return f"{name}[{', '.join(annotation_label(a) for a in args)}]"
+    return getattr(ann, "__name__", str(ann))
