@@ -36,7 +36,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from uibvs_bt.interfaces import Frame  # noqa: E402
-from uibvs_plugins.vision import BladeCentre, ConeVertex, TaperTip  # noqa: E402
+from uibvs_plugins.detectors.blade_centre import BladeCentre  # noqa: E402
+from uibvs_plugins.detectors.cone_vertex import ConeVertex  # noqa: E402
+from uibvs_plugins.detectors.taper_tip import TaperTip  # noqa: E402
 from uibvs_sim.dissector import dissector_world  # noqa: E402
 
 DETECTORS = {

@@ -51,7 +51,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from uibvs_bt.interfaces import Frame  # noqa: E402
 from uibvs_learned.data import generate  # noqa: E402
-from uibvs_plugins.vision import BladeCentre, TaperTip  # noqa: E402
+from uibvs_plugins.detectors.blade_centre import BladeCentre  # noqa: E402
+from uibvs_plugins.detectors.taper_tip import TaperTip  # noqa: E402
 
 
 def _mean_time(calls) -> float:
@@ -105,7 +106,8 @@ def _jitter(args) -> int:
 def _screwcell(args) -> int:
     import torch
     from uibvs_learned.plugin import LearnedAxis, LearnedKeypoint
-    from uibvs_plugins.vision_screw import ScrewAxis, ScrewdriverTip, ScrewHead, ShaftAxis
+    from uibvs_plugins.detectors.screw import ScrewAxis, ScrewHead
+    from uibvs_plugins.detectors.screwdriver import ScrewdriverTip, ShaftAxis
     from uibvs_sim.screwcell import screw_image_positions, screwcell_world
     from uibvs_sim.ur10 import angles_from_axis
 

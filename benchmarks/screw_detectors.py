@@ -1,5 +1,5 @@
-"""Accuracy and speed of the EXP-2 image detectors (plugins/vision_screw.py) on rendered
-screwdriving-cell frames (pybullet TinyRenderer, `sim/scenes/screwcell.yaml`).
+"""Accuracy and speed of the EXP-2 image detectors (plugins/detectors/screwdriver.py and screw.py)
+on rendered screwdriving-cell frames (pybullet TinyRenderer, `sim/scenes/screwcell.yaml`).
 
     python benchmarks/screw_detectors.py [--poses 20] [--sizes 320x240,640x480] [--angles 60,90,120]
                                          [--jitter-deg 0.2] [--noise 0] [--blur 0] [--seed 0]
@@ -33,7 +33,8 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from uibvs_bt.interfaces import Frame  # noqa: E402
-from uibvs_plugins.vision_screw import ScrewAxis, ScrewdriverTip, ScrewHead, ShaftAxis  # noqa: E402
+from uibvs_plugins.detectors.screw import ScrewAxis, ScrewHead  # noqa: E402
+from uibvs_plugins.detectors.screwdriver import ScrewdriverTip, ShaftAxis  # noqa: E402
 from uibvs_sim.screwcell import screwcell_world  # noqa: E402
 from uibvs_sim.ur10 import angles_from_axis  # noqa: E402
 

@@ -12,7 +12,7 @@ shipped model runs it once per frame; `detect_batch` runs both cameras' frames i
 
 Windowed keypoints (the screw cell model `screwcell_keypoints`: `screw_head`, `screw_shank`; see
 `uibvs_learned.model`) name no single point of the image — there are three screws — so a detector
-of one says which screw it means as the OpenCV screw detectors do (plugins/vision_screw.py):
+of one says which screw it means as the OpenCV screw detectors do (plugins/detectors/screw.py):
 `near`, per camera, the approximate image position of the screw's head as fractions of the image
 width and height. The model reads head and shank in a window centred there, for the screw whose
 head is nearest; the head must come out within `max_offset_frac` of the image diagonal of `near`
@@ -23,7 +23,7 @@ window per frame.
 
 `learned_axis` reports two keypoints as an image axis — points [from, to], angle atan2(dv, du)
 from `from_keypoint` to `to_keypoint` (default screw_shank → screw_head: the convention of
-`screw_axis` in plugins/vision_screw.py and of `projected_axis` from screwN_shank to screwN_head),
+`screw_axis` in plugins/detectors/screw.py and of `projected_axis` from screwN_shank to screwN_head),
 confidence the lower of the two; not found when either is.
 """
 from __future__ import annotations

@@ -2,7 +2,7 @@ rig: screwcell_rendered
 description: >
   Rendered (pybullet TinyRenderer, shadows) UR10 screwdriving cell (EXP-2) with image-processing
   detectors: the same robot, cameras and detector names as rigs/screwcell_rendered_truth.yaml, but
-  every feature is measured on the rendered images (plugins/vision_screw.py) — the screwdriver's tip
+  every feature is measured on the rendered images (plugins/detectors/) — the screwdriver's tip
   (taper on the shaft axis), its shaft direction (the marker band's ends, angle from the tip side up
   the tool) and each screw's head point and axis (head-and-shank silhouette model, angle from the
   shank to the head). Which screw is which is given per camera as its head's approximate image

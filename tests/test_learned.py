@@ -252,7 +252,8 @@ def test_yolo_box_centre_adapter(tmp_path, monkeypatch):
 
 def test_registry_and_core_packages_do_not_import_torch():
     code = ("import sys\n"
-            "import uibvs_bt.cli, uibvs_sim.rendered_plugins, uibvs_plugins.vision, uibvs_learned.plugin, "
+            "import uibvs_bt.cli, uibvs_sim.rendered_plugins, uibvs_plugins.detectors.taper_tip, "
+            "uibvs_plugins.detectors.screw, uibvs_learned.plugin, "
             "uibvs_learned.data\n"
             "from uibvs_bt.registry import default_registry\n"
             "reg = default_registry()\n"

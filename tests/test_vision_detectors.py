@@ -1,4 +1,4 @@
-"""OpenCV detectors (uibvs_plugins.vision) on synthetic images with exactly known geometry.
+"""OpenCV EXP-1 detectors (uibvs_plugins.detectors) on synthetic images with exactly known geometry.
 
 Shapes are convex polygons filled anti-aliased at 16× resolution (shrunk by the fill's half-pixel
 bias) and area-averaged down, so every edge is sub-pixel exact; the scene then gets mild Gaussian
@@ -16,8 +16,10 @@ import pytest
 from pydantic import ValidationError
 
 from uibvs_bt.interfaces import Frame
-from uibvs_plugins.vision import (BladeCentre, ColorPatchCentroid, ConeVertex, TaperTip,
-                                  tip_shadow_distance)
+from uibvs_plugins.detectors.blade_centre import BladeCentre
+from uibvs_plugins.detectors.color_patch import ColorPatchCentroid
+from uibvs_plugins.detectors.cone_vertex import ConeVertex
+from uibvs_plugins.detectors.taper_tip import TaperTip, tip_shadow_distance
 
 SS = 16
 TRAY = np.array([215.0, 205.0, 185.0])

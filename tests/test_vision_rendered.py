@@ -1,4 +1,4 @@
-"""OpenCV detectors (uibvs_plugins.vision) on rendered dissector frames (pybullet TinyRenderer),
+"""OpenCV EXP-1 detectors (uibvs_plugins.detectors) on rendered dissector frames (pybullet TinyRenderer),
 against the scene's projected ground truth.
 
 The renderer samples each pixel at its centre (no anti-aliasing) and shades the cone, blade and
@@ -13,7 +13,9 @@ import numpy as np
 import pytest
 
 from uibvs_bt.interfaces import Frame
-from uibvs_plugins.vision import BladeCentre, ConeVertex, TaperTip
+from uibvs_plugins.detectors.blade_centre import BladeCentre
+from uibvs_plugins.detectors.cone_vertex import ConeVertex
+from uibvs_plugins.detectors.taper_tip import TaperTip
 from uibvs_sim.dissector import dissector_world
 
 SIZE = (320, 240)

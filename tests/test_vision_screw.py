@@ -12,7 +12,8 @@ from pydantic import ValidationError
 from uibvs_bt.interfaces import Detection, Frame
 from uibvs_bt.registry import default_registry
 from uibvs_bt.rig import build_rig, load_rig
-from uibvs_plugins.vision_screw import ScrewAxis, ScrewdriverTip, ScrewHead, ShaftAxis
+from uibvs_plugins.detectors.screw import ScrewAxis, ScrewHead
+from uibvs_plugins.detectors.screwdriver import ScrewdriverTip, ShaftAxis
 from uibvs_sim.screwcell import screwcell_world
 from uibvs_sim.ur10 import angles_from_axis
 

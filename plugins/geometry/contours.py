@@ -1,0 +1,133 @@
+"""Outlines and moments of a mask: contours, principal axis and narrow end, straight runs of a
+contour, and the quadrilateral of a convex hull."""
+from __future__ import annotations
+
+import math
+
+import cv2
+import numpy as np
+
+from .masks import Patch
+
+
+def weighted_centroid(weights: np.ndarray) -> np.ndarray | None:
+    mo = cv2.moments(weights.astype(np.float32))
+    if mo["m00"] <= 0:
+        return None
+    return np.array([mo["m10"] / mo["m00"], mo["m01"] / mo["m00"]])
+
+
+def principal_axis(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+    """Centroid, unit major-axis direction and elongation (sqrt of the eigenvalue ratio) of a mask."""
+    mo = cv2.moments(mask.astype(np.uint8), binaryImage=True)
+    c = np.array([mo["m10"] / mo["m00"], mo["m01"] / mo["m00"]])
+    cov = np.array([[mo["mu20"], mo["mu11"]], [mo["mu11"], mo["mu02"]]]) / mo["m00"]
+    vals, vecs = np.linalg.eigh(cov)
+    return c, vecs[:, 1], float(math.sqrt(vals[1] / max(vals[0], 1e-9)))
+
+
+def outer_contour(mask: np.ndarray) -> np.ndarray:
+    """Outer boundary pixels (N, 2) float, in contour order."""
+    cs, _ = cv2.findContours(mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+    if not cs:
+        return np.zeros((0, 2))
+    c = max(cs, key=len)
+    return c.reshape(-1, 2).astype(float)
+
+
+def usable_contour(patch: Patch, pts: np.ndarray) -> np.ndarray:
+    """Contour points that are real edges of the object, i.e. not where the image border cuts it."""
+    H, W = patch.image_shape
+    gx, gy = pts[:, 0] + patch.x0, pts[:, 1] + patch.y0
+    return (gx > 0) & (gx < W - 1) & (gy > 0) & (gy < H - 1)
+
+
+def longest_run(flags: np.ndarray, max_gap: int = 2) -> np.ndarray:
+    """Indices of the longest circular run of True in `flags`, bridging gaps of ≤ max_gap."""
+    idx = np.flatnonzero(flags)
+    n = flags.size
+    if idx.size == 0:
+        return idx
+    nxt = np.diff(idx, append=idx[0] + n)
+    breaks = np.flatnonzero(nxt > max_gap + 1)
+    if breaks.size == 0:
+        return idx
+    start = (breaks[-1] + 1) % idx.size
+    order = np.roll(idx, -start)
+    gaps = np.roll(nxt, -start)
+    cuts = np.flatnonzero(gaps > max_gap + 1) + 1
+    runs = np.split(order, cuts[:-1])
+    return max(runs, key=len)
+
+
+def straight_part(q: np.ndarray, kink_px: float = 1.0) -> np.ndarray:
+    """The straight stretch of contour points q (sorted from the tip outward): a line through the
+    nearer 60 % is followed outward until three consecutive points leave it by more than kink_px
+    (where a taper turns into the shaft, or a flank into the base)."""
+    if len(q) < 5:
+        return q
+    seed = q[: max(3, int(0.6 * len(q)))]
+    m = seed.mean(axis=0)
+    _, vecs = np.linalg.eigh(np.cov((seed - m).T))
+    off = np.abs((q - m) @ vecs[:, 0]) > kink_px
+    for i in range(len(seed), len(q) - 2):
+        if off[i] and off[i + 1] and off[i + 2]:
+            return q[:i]
+    return q
+
+
+def contour_tangents(pts: np.ndarray, k: int = 3) -> np.ndarray:
+    """Unit tangent of a closed contour at each point (chord over ±k points), in contour order."""
+    if len(pts) < 2 * k + 1:
+        k = max(1, len(pts) // 3)
+    t = np.roll(pts, -k, axis=0) - np.roll(pts, k, axis=0)
+    return t / np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-9)
+
+
+def narrow_end(mask: np.ndarray, end_frac: float = 0.15) -> tuple[np.ndarray, np.ndarray, float]:
+    """Centroid, unit direction of the principal axis towards the patch's narrower end, and the
+    patch's length along that axis. The narrow end is the one with fewer pixels in its end slab."""
+    c, a, _ = principal_axis(mask)
+    ys, xs = np.nonzero(mask)
+    s = (np.column_stack([xs, ys]) - c) @ a
+    lo, hi = s.min(), s.max()
+    L = float(hi - lo)
+    slab = end_frac * L
+    n_lo = int(np.count_nonzero(s <= lo + slab))
+    n_hi = int(np.count_nonzero(s >= hi - slab))
+    return c, (a if n_hi <= n_lo else -a), L
+
+
+def quad_corners(mask: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """Four corners of the convex hull of a quadrilateral-like patch (all its pieces: an occluder
+    may split it), in hull order, and for each side (corner k to k+1) how far the hull strays
+    from it (px): the short sides the quadrilateral cuts (a box's top and end faces seen
+    obliquely) make that several px, more the finer the image."""
+    cs, _ = cv2.findContours(mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+    if not cs:
+        return None
+    pts = np.vstack([c.reshape(-1, 2) for c in cs]).astype(float)
+    if len(pts) < 8:
+        return None
+    hull = cv2.convexHull(pts.astype(np.float32))
+    peri = cv2.arcLength(hull, True)
+    for eps in np.linspace(0.005, 0.1, 40) * peri:
+        q = cv2.approxPolyDP(hull, float(eps), True)
+        if len(q) == 4:
+            q = q.reshape(4, 2).astype(float)
+            return q, _hull_deviation(hull.reshape(-1, 2).astype(float), q)
+        if len(q) < 4:
+            return None
+    return None
+
+
+def _hull_deviation(hull: np.ndarray, quad: np.ndarray) -> np.ndarray:
+    """Per side of `quad`: the largest distance of the hull points nearest that side from it."""
+    d = np.empty((len(hull), 4))
+    for k in range(4):
+        a, b = quad[k], quad[(k + 1) % 4]
+        ab = b - a
+        f = np.clip((hull - a) @ ab / max(float(ab @ ab), 1e-12), 0.0, 1.0)
+        d[:, k] = np.linalg.norm(hull - (a + f[:, None] * ab), axis=1)
+    near = np.argmin(d, axis=1)
+    return np.array([d[near == k, k].max(initial=0.0) for k in range(4)])
