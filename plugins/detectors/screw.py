@@ -334,11 +334,43 @@ def fit_screw(rgb: np.ndarray, head: np.ndarray, cfg: ScrewConfig, hsv: np.ndarr
     cx0, cy0, cx1, cy1 = max(0, x0 - pad), max(0, y0 - pad), min(W, x1 + pad + 1), min(H, y1 + pad + 1)
     crop = (slice(cy0, cy1), slice(cx0, cx1))
     hd = head[crop]
-    grey = grey_mask(rgb[crop], cfg.grey_max_chroma, cfg.grey_max_value)
-    band = hsv_box(hsv[crop], *cfg.band_hsv)
-    # the screwdriver: grey pixels connected to the marker band; never the shank
-    glab, gstats, gcent = components_with_centroids(grey | band, 1)
     head_c = np.array([us.mean() - cx0, vs.mean() - cy0])
+    parts = _shank_and_tool(rgb[crop], hsv[crop], hd, head_c, size, cfg, need_shank)
+    if isinstance(parts, str):
+        return parts
+    shank, tool, band, n_shank = parts
+    screw = hd | shank
+    occl = cv2.dilate((tool | band).astype(np.uint8), np.ones((3, 3), np.uint8)) > 0
+    pts, cls = _boundary(screw, hd, shank, occl)
+    n_head = int(np.sum(cls <= 1))
+    n_sh = int(np.sum(cls == 2))
+    if n_head < cfg.min_head_edges:
+        return f"only {n_head} visible head-outline points (need {cfg.min_head_edges}; head hidden?)"
+    pts = pts + np.array([cx0, cy0], float)
+    head_c = head_c + np.array([cx0, cy0])
+    p, lo, hi, resid = _fit_outline(pts, cls, n_sh, us, vs, head_c, shank, n_shank, (cx0, cy0), cfg.shape, debug)
+    r = resid(p)[:len(pts)]
+    inl = np.abs(r) < 0.75
+    rms = float(np.sqrt(np.mean(r[inl] ** 2))) if inl.any() else math.inf
+    if rms > cfg.max_rms_px or inl.mean() < 0.9:
+        return (f"screw silhouette does not fit the head/shank model (rms {rms:.2f} px, {100 * inl.mean():.0f} % "
+                f"of {len(r)} outline points within 0.75 px)")
+    p = _refine_on_pixels(p, hd, shank, occl, np.array([cx0, cy0], float), cfg.shape, lo, hi, use_shank=n_sh > 0)
+    vhat = np.array([math.cos(p[2]), math.sin(p[2])])
+    ph = p[:2].copy()
+    return ScrewFit(head=ph, shank=ph + p[5] * vhat, angle=float(math.atan2(vhat[1], vhat[0])),
+                    scale_px_mm=float(math.exp(p[3])), foreshortening=float(p[4]), rms_px=rms,
+                    n_head_edges=n_head, n_shank_edges=n_sh, n_shank_px=n_shank)
+
+
+def _shank_and_tool(rgb: np.ndarray, hsv: np.ndarray, hd: np.ndarray, head_c: np.ndarray, size: int,
+                    cfg: ScrewConfig, need_shank: bool):
+    """In the crop around the head `hd` (centre `head_c`): the shank's pixels, the screwdriver's
+    (grey pixels connected to the marker band; never the shank), the band's, and the number of
+    shank pixels (0 when too few and not needed) — or why the shank is missing."""
+    grey = grey_mask(rgb, cfg.grey_max_chroma, cfg.grey_max_value)
+    band = hsv_box(hsv, *cfg.band_hsv)
+    glab, gstats, gcent = components_with_centroids(grey | band, 1)
     touch = cv2.dilate(hd.astype(np.uint8), np.ones((3, 3), np.uint8)) > 0
     tool = np.zeros_like(hd)
     shank = np.zeros_like(hd)
@@ -366,15 +398,14 @@ def fit_screw(rgb: np.ndarray, head: np.ndarray, cfg: ScrewConfig, hsv: np.ndarr
                     "or merged with the screwdriver)")
         shank[:] = False
         n_shank = 0
-    screw = hd | shank
-    occl = cv2.dilate((tool | band).astype(np.uint8), np.ones((3, 3), np.uint8)) > 0
-    pts, cls = _boundary(screw, hd, shank, occl)
-    n_head = int(np.sum(cls <= 1))
-    n_sh = int(np.sum(cls == 2))
-    if n_head < cfg.min_head_edges:
-        return f"only {n_head} visible head-outline points (need {cfg.min_head_edges}; head hidden?)"
-    pts = pts + np.array([cx0, cy0], float)
-    head_c = head_c + np.array([cx0, cy0])
+    return shank, tool, band, n_shank
+
+
+def _fit_outline(pts, cls, n_sh: int, us, vs, head_c, shank, n_shank: int, crop_xy, shp: ScrewShape,
+                 debug: dict | None):
+    """Robust least-squares fit of the silhouette model to the outline points `pts` (classes `cls`),
+    from three starting foreshortenings: (parameters, lower and upper bounds, residual function)."""
+    cx0, cy0 = crop_xy
     # initial guess
     if n_shank:
         sv, su = np.nonzero(shank)
@@ -387,7 +418,6 @@ def fit_screw(rgb: np.ndarray, head: np.ndarray, cfg: ScrewConfig, hsv: np.ndarr
     uhat = np.array([-vhat[1], vhat[0]])
     hp = np.column_stack([us, vs]).astype(float)
     width = np.ptp(hp @ uhat) + 1.0
-    shp = cfg.shape
     m0 = width / (2 * shp.head_radius)
     along = hp @ vhat
     top = along.max() + 0.5
@@ -436,19 +466,7 @@ def fit_screw(rgb: np.ndarray, head: np.ndarray, cfg: ScrewConfig, hsv: np.ndarr
                              loss="soft_l1", f_scale=0.35, x_scale="jac", max_nfev=100, ftol=1e-5, xtol=1e-5)
         if sol is None or cand.cost < sol.cost:
             sol = cand
-    p = sol.x
-    r = resid(p)[:len(pts)]
-    inl = np.abs(r) < 0.75
-    rms = float(np.sqrt(np.mean(r[inl] ** 2))) if inl.any() else math.inf
-    if rms > cfg.max_rms_px or inl.mean() < 0.9:
-        return (f"screw silhouette does not fit the head/shank model (rms {rms:.2f} px, {100 * inl.mean():.0f} % "
-                f"of {len(r)} outline points within 0.75 px)")
-    p = _refine_on_pixels(p, hd, shank, occl, np.array([cx0, cy0], float), shp, lo, hi, use_shank=n_sh > 0)
-    vhat = np.array([math.cos(p[2]), math.sin(p[2])])
-    ph = p[:2].copy()
-    return ScrewFit(head=ph, shank=ph + p[5] * vhat, angle=float(math.atan2(vhat[1], vhat[0])),
-                    scale_px_mm=float(math.exp(p[3])), foreshortening=float(p[4]), rms_px=rms,
-                    n_head_edges=n_head, n_shank_edges=n_sh, n_shank_px=n_shank)
+    return sol.x, lo, hi, resid
 
 
 _KAPPA_PRIOR, _QS_PRIOR, _PRIOR_PX = 0.5, 1.0, 0.35

@@ -182,6 +182,51 @@ def fit_screwdriver(rgb: np.ndarray, cfg: ToolConfig, hsv: np.ndarray | None = N
     hsv = cv2.cvtColor(rgb, cv2.COLOR_RGB2HSV) if hsv is None else hsv
     H, W = rgb.shape[:2]
     band = hsv_box(hsv, *cfg.band_hsv)
+    b = _find_band(band, cfg, W, H)
+    if isinstance(b, str):
+        return b
+    tool = grey_mask(rgb, cfg.grey_max_chroma, cfg.grey_max_value) | band
+    runs = _shaft_runs(tool, band, b, cfg, W, H)
+    side = _tip_side(runs, b.a, cfg)
+    if isinstance(side, str):
+        return side
+    sign, rule = side
+    t = sign * b.a                                               # towards the tip
+    s_band_tip, s_band_far = (b.hi, b.lo) if sign > 0 else (-b.lo, -b.hi)   # in the t coordinate
+    r_tip, tip_continues, tip_border = runs[sign]
+    axis = _fit_axis(tool, band, b, t, s_band_tip, s_band_far, r_tip, cfg, W, H)
+    if isinstance(axis, str):
+        return axis
+    p0, t, s_band_tip, s_band_far, s_end_rough, (sub, rms, med_shaft) = axis
+    near_tip = ~sub.band & (sub.s > s_band_tip)
+    chords = sub.chord[near_tip] if near_tip.sum() >= 3 else sub.chord[~sub.band]
+    if len(chords) == 0:
+        chords = sub.chord
+    half_width = 0.5 * float(np.mean(chords)) / sec_scale(t, sub.by_rows)
+    fit = ToolFit(axis_point=p0, tip_dir=t, band_ends=np.array([p0 + s_band_tip * t, p0 + s_band_far * t]),
+                  half_width_px=half_width, axis_rms_px=rms, n_sections=len(sub.s), tip_side_rule=rule)
+    reason = _tip_hidden(r_tip, tip_continues, tip_border, cfg)
+    if reason:
+        fit.tip_reason = reason
+        return fit
+    return _find_tip(fit, tool, b.hi - b.lo, s_end_rough, cfg)
+
+
+@dataclass
+class _Band:
+    """The marker band's pixels, centre `c` and direction `a` (refined from its own chords), its
+    extent [lo, hi] along `a` and the chord search half-window (px)."""
+
+    pts: np.ndarray
+    c: np.ndarray
+    a: np.ndarray
+    lo: float
+    hi: float
+    half: int
+
+
+def _find_band(band: np.ndarray, cfg: ToolConfig, W: int, H: int) -> _Band | str:
+    """The largest marker-band patch, or why it cannot seed the axis."""
     labels, stats, _ = components_with_centroids(band)
     if len(stats) == 0:
         return f"no marker-band pixels (HSV {tuple(cfg.band_hsv[0])}–{tuple(cfg.band_hsv[1])}) in the image"
@@ -198,7 +243,6 @@ def fit_screwdriver(rgb: np.ndarray, cfg: ToolConfig, hsv: np.ndarray | None = N
     bx0, by0, bw, bh = (int(v) for v in stats[0, 1:5])
     if bx0 == 0 or by0 == 0 or bx0 + bw >= W or by0 + bh >= H:
         return "marker band touches the image border"
-    tool = grey_mask(rgb, cfg.grey_max_chroma, cfg.grey_max_value) | band
     width0 = math.sqrt(12.0 * evals[0])            # a uniform strip's width is sqrt(12) × its std across
     half = int(max(6, math.ceil(3.0 * width0)))     # chord search half-window (px): room for the holder
     # refine the direction from the band's own chords (PCA of a short, wide band is coarse)
@@ -214,21 +258,33 @@ def fit_screwdriver(rgb: np.ndarray, cfg: ToolConfig, hsv: np.ndarray | None = N
     band_len = hi - lo
     if band_len < 4.0:
         return f"marker band only {band_len:.1f} px long"
+    return _Band(pts, c, a, lo, hi, half)
 
-    # which end is the tip's: the shaft beyond it ends after `tip_band_lengths` band lengths, while
-    # on the flange side it runs on into the holder (or out of the image)
+
+def _shaft_runs(tool: np.ndarray, band: np.ndarray, b: _Band, cfg: ToolConfig, W: int, H: int) -> dict:
+    """Per end of the band (sign of `b.a`): how far the tool's pixels run on beyond it (band
+    lengths), whether they run on past the search reach, and whether that is to the image border."""
+    band_len = b.hi - b.lo
     lo_r, hi_r = cfg.tip_band_lengths
     reach = (hi_r + 1.0) * band_len
     runs = {}
     for sign in (1.0, -1.0):
-        d = sign * a
-        start = hi if sign > 0 else -lo
-        s_run = sections(tool, band, c, d, start, start + reach, half)
+        d = sign * b.a
+        start = b.hi if sign > 0 else -b.lo
+        s_run = sections(tool, band, b.c, d, start, start + reach, b.half)
         s_run = s_run.take(s_run.s >= start)
         end, continues = run_end(s_run)
         length = (s_run.s[end] - start) if end >= 0 else 0.0
-        to_border = continues and line_exit(c, d, W, H) < start + reach
+        to_border = continues and line_exit(b.c, d, W, H) < start + reach
         runs[sign] = (length / band_len, continues, to_border)
+    return runs
+
+
+def _tip_side(runs: dict, a: np.ndarray, cfg: ToolConfig) -> tuple[float, str] | str:
+    """Which end of the band is the tip's (sign of `a`) and by what rule: the shaft beyond it ends
+    after `tip_band_lengths` band lengths, while on the flange side it runs on into the holder (or
+    out of the image)."""
+    lo_r, hi_r = cfg.tip_band_lengths
 
     def tip_like(sign):
         ratio, continues, _ = runs[sign]
@@ -254,13 +310,18 @@ def fit_screwdriver(rgb: np.ndarray, cfg: ToolConfig, hsv: np.ndarray | None = N
                              for s in (1.0, -1.0))
             return ("cannot tell which end of the marker band is the tip's (shaft beyond the two ends: " + desc +
                     f"; expected {lo_r:g}–{hi_r:g} on the tip side and more on the flange side); set tip_side")
-    t = sign * a                                                 # towards the tip
-    p0 = c
-    s_band_tip, s_band_far = (hi, lo) if sign > 0 else (-lo, -hi)   # in the t coordinate
-    r_tip, tip_continues, tip_border = runs[sign]
-    s_end_rough = s_band_tip + r_tip * band_len
+    return sign, rule
 
-    # axis: chords of shaft + band from the taper to the holder (or the image border)
+
+def _fit_axis(tool: np.ndarray, band: np.ndarray, b: _Band, t: np.ndarray, s_band_tip, s_band_far, r_tip: float,
+              cfg: ToolConfig, W: int, H: int):
+    """The axis from the chords of shaft + band, from the taper to the holder (or the image border),
+    fitted twice: (p0, t, band ends and rough tip end on it, (chords used, rms, shaft chord)) or a
+    reason."""
+    pts, c, half = b.pts, b.c, b.half
+    band_len = b.hi - b.lo
+    p0 = c
+    s_end_rough = s_band_tip + r_tip * band_len
     best = None
     for _ in range(2):
         s_far_lim = -line_exit(p0, -t, W, H)
@@ -293,27 +354,26 @@ def fit_screwdriver(rgb: np.ndarray, cfg: ToolConfig, hsv: np.ndarray | None = N
         t = d
         lat = lateral(sub.mid[keep], p0, t)
         best = (sub.take(keep), float(np.sqrt(np.mean(lat ** 2))), med_shaft)
-    sub, rms, med_shaft = best
-    near_tip = ~sub.band & (sub.s > s_band_tip)
-    chords = sub.chord[near_tip] if near_tip.sum() >= 3 else sub.chord[~sub.band]
-    if len(chords) == 0:
-        chords = sub.chord
-    half_width = 0.5 * float(np.mean(chords)) / sec_scale(t, sub.by_rows)
-    fit = ToolFit(axis_point=p0, tip_dir=t, band_ends=np.array([p0 + s_band_tip * t, p0 + s_band_far * t]),
-                  half_width_px=half_width, axis_rms_px=rms, n_sections=len(sub.s), tip_side_rule=rule)
+    return p0, t, s_band_tip, s_band_far, s_end_rough, best
 
-    # the tip
+
+def _tip_hidden(r_tip: float, tip_continues: bool, tip_border: bool, cfg: ToolConfig) -> str:
+    """Why the shaft beyond the band's tip end shows no tip ("" when it may)."""
+    lo_r, hi_r = cfg.tip_band_lengths
     if tip_border:
-        fit.tip_reason = "the shaft runs out of the image on the tip side"
-        return fit
+        return "the shaft runs out of the image on the tip side"
     if tip_continues:
-        fit.tip_reason = (f"the shaft runs on more than {hi_r + 1:g} band lengths beyond the band on the tip side "
-                          "(tip in front of another grey object?)")
-        return fit
+        return (f"the shaft runs on more than {hi_r + 1:g} band lengths beyond the band on the tip side "
+                "(tip in front of another grey object?)")
     if not lo_r <= r_tip <= hi_r:
-        fit.tip_reason = (f"shaft ends {r_tip:.2f} band lengths beyond the band (expected {lo_r:g}–{hi_r:g}): "
-                          "tip hidden or cut off")
-        return fit
+        return (f"shaft ends {r_tip:.2f} band lengths beyond the band (expected {lo_r:g}–{hi_r:g}): "
+                "tip hidden or cut off")
+    return ""
+
+
+def _find_tip(fit: ToolFit, tool: np.ndarray, band_len: float, s_end_rough: float, cfg: ToolConfig) -> ToolFit:
+    """`fit` with its tip: the blunt end of the taper on the axis, or the reason it is not found."""
+    p0, t, half_width = fit.axis_point, fit.tip_dir, fit.half_width_px
     k_prior = None
     if cfg.taper_slope_tolerance is not None:
         k_prior = _taper_slope(band_len, half_width, cfg)

@@ -168,22 +168,8 @@ def find_symmetric_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blo
     ys, xs = np.nonzero(patch.mask)
     pix = np.column_stack([xs, ys]).astype(float)
     for _ in range(2):                               # refine the axis from the strip's chord middles
-        p = np.array([-a[1], a[0]])
-        sp, qp = (pix - c) @ a, (pix - c) @ p
-        s_tip = float(sp.max())
-        s_vals = s_tip + 4.0 - step * np.arange(int((window_frac * length + 4.0) / step))
-        idx = np.round((s_tip + 4.0 - sp) / step).astype(int)
-        inside = (idx >= 0) & (idx < len(s_vals))
-        lo = np.full(len(s_vals), np.inf)
-        hi = np.full(len(s_vals), -np.inf)
-        np.minimum.at(lo, idx[inside], qp[inside])
-        np.maximum.at(hi, idx[inside], qp[inside])
-        have = np.isfinite(lo)
-        q0 = float(np.median(qp))
-        lo = np.where(have, lo, q0)
-        hi = np.where(have, hi, q0)
-        Q = c + s_vals[:, None] * a
-        width, mid, ok = coverage_sections(patch, Q, p, lo, hi, c_in, cfg, blocked)
+        s_vals, Q, p, (width, mid, ok) = _strip_sections(patch, pix, c, a, length, c_in, cfg, window_frac,
+                                                         blocked, step)
         good = ok & (width > 0.3)
         if good.sum() < cfg.min_flank_points:
             return (f"only {int(good.sum())} clean cross-sections along the taper; need min_flank_points="
@@ -213,15 +199,7 @@ def find_symmetric_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blo
     if k.size < cfg.min_flank_points:
         return f"the taper has {k.size} clean cross-sections; need min_flank_points={cfg.min_flank_points}"
     dk, wk = d_all[k], width[k]
-    DT, DH = np.meshgrid(np.arange(-1.5, 0.5 * span, 0.25), np.arange(-0.5, span, 0.25), indexing="ij")
-    valid = DH >= DT + 1.0
-    F = np.clip((dk[None, None, :] - DT[..., None]) / np.maximum(DH - DT, 1e-3)[..., None], 0.0, 1.0)
-    FF = np.einsum("ijk,ijk->ij", F, F)
-    WP = np.einsum("ijk,k->ij", F, wk) / np.maximum(FF, 1e-9)
-    C2 = float(wk @ wk) - WP * WP * FF
-    C2 = np.where(valid & (FF > 0) & (WP > 0), C2, np.inf)
-    i, j = np.unravel_index(int(np.argmin(C2)), C2.shape)
-    best = None if not np.isfinite(C2[i, j]) else (float(C2[i, j]), float(DT[i, j]), float(DH[i, j]), float(WP[i, j]))
+    best = _ramp_fit(dk, wk, span)
     if best is None:
         return "no taper: the width does not grow from the tip"
     c2, dt, dh, wp = best
@@ -251,6 +229,42 @@ def find_symmetric_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blo
     normals = [(-p - t1 * a) / math.hypot(1, t1), (p - t1 * a) / math.hypot(1, t1)]
     apex = pix[int(np.argmax((pix - c) @ a))]
     return Wedge(tip, a, wedge, (sig, sig), (len(k), len(k)), apex, tuple((tip, nn) for nn in normals), std)
+
+
+def _strip_sections(patch: Patch, pix, c, a, length, c_in, cfg: WedgeConfig, window_frac: float, blocked, step):
+    """Cross-sections of the patch every `step` px along the axis c + s·a, from 4 px beyond its tip
+    back over `window_frac` of its length: (s, section points, section direction, (width, middle,
+    ok) per section)."""
+    p = np.array([-a[1], a[0]])
+    sp, qp = (pix - c) @ a, (pix - c) @ p
+    s_tip = float(sp.max())
+    s_vals = s_tip + 4.0 - step * np.arange(int((window_frac * length + 4.0) / step))
+    idx = np.round((s_tip + 4.0 - sp) / step).astype(int)
+    inside = (idx >= 0) & (idx < len(s_vals))
+    lo = np.full(len(s_vals), np.inf)
+    hi = np.full(len(s_vals), -np.inf)
+    np.minimum.at(lo, idx[inside], qp[inside])
+    np.maximum.at(hi, idx[inside], qp[inside])
+    have = np.isfinite(lo)
+    q0 = float(np.median(qp))
+    lo = np.where(have, lo, q0)
+    hi = np.where(have, hi, q0)
+    Q = c + s_vals[:, None] * a
+    return s_vals, Q, p, coverage_sections(patch, Q, p, lo, hi, c_in, cfg, blocked)
+
+
+def _ramp_fit(dk: np.ndarray, wk: np.ndarray, span: float):
+    """Brute-force fit of W = Wp·clip((d − d_tip)/(d_h − d_tip), 0, 1) to the widths `wk` at
+    distances `dk`: (cost, d_tip, d_h, Wp), or None when the width does not grow from a tip."""
+    DT, DH = np.meshgrid(np.arange(-1.5, 0.5 * span, 0.25), np.arange(-0.5, span, 0.25), indexing="ij")
+    valid = DH >= DT + 1.0
+    F = np.clip((dk[None, None, :] - DT[..., None]) / np.maximum(DH - DT, 1e-3)[..., None], 0.0, 1.0)
+    FF = np.einsum("ijk,ijk->ij", F, F)
+    WP = np.einsum("ijk,k->ij", F, wk) / np.maximum(FF, 1e-9)
+    C2 = float(wk @ wk) - WP * WP * FF
+    C2 = np.where(valid & (FF > 0) & (WP > 0), C2, np.inf)
+    i, j = np.unravel_index(int(np.argmin(C2)), C2.shape)
+    return None if not np.isfinite(C2[i, j]) else (float(C2[i, j]), float(DT[i, j]), float(DH[i, j]), float(WP[i, j]))
 
 
 def _occluded_end(mask, blocked, c, a, length, end_frac=0.15):
@@ -322,8 +336,41 @@ def find_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blocked: np.n
     if n_back < cfg.min_flank_points:
         return f"patch too short ({length:.0f} px) for a taper"
     rows = int(tip_px[1]) + dr * (BEYOND_TIP_ROWS - np.arange(n_back + BEYOND_TIP_ROWS + 1))
-    lo = np.full(len(rows), np.nan)
-    hi = np.full(len(rows), np.nan)
+    lo, hi = _row_bounds(ys, xs, tip_px, a, dr, rows)
+    W, M, ok = grid_sections(rgb, rows, lo, hi, interior_colour(patch), cfg, blk)
+    use = ok & (W >= MIN_SECTION_WIDTH)
+    _drop_beyond_tip(use)
+    k_ok = np.flatnonzero(use)
+    if k_ok.size < cfg.min_flank_points:
+        return (f"only {int(k_ok.size)} clean cross-sections near the narrow end; need min_flank_points="
+                f"{cfg.min_flank_points} (occluded, low contrast or cluttered)")
+    k_end = _taper_end(k_ok, W)
+    k_first = int(k_ok[0])
+    k_end -= max(2.0, cfg.exclude_base_frac * (k_end - k_first))
+    taper = k_ok[k_ok <= k_end]
+    r = rows[taper].astype(float)
+    tip_k = np.arange(max(0, k_first - 4), min(k_first + 3, len(rows)))
+    tip_ok = ok[tip_k]
+    xl, xr = (M - W / 2)[taper], (M + W / 2)[taper]
+    res = _fit_row_flanks(r, xl, xr, cfg, sampling, rows[tip_k][tip_ok], W[tip_k][tip_ok], a)
+    if isinstance(res, str):
+        return res
+    lines, tip, std, rms, n_pts, _model = res
+    wedge, u, normals, pts = _row_wedge(lines, dr)
+    if swap:
+        tip, u, tip_px = tip[::-1].copy(), u[::-1].copy(), tip_px[::-1].copy()
+        a = a[::-1].copy()
+        normals = [v[::-1].copy() for v in normals]
+        pts = [q[::-1].copy() for q in pts]
+        pix = pix[:, ::-1]
+    bad = _taper_reason(wedge, u, a, tip, tip_px, pix, std, len(r), cfg)
+    if bad:
+        return bad
+    return Wedge(tip, u, wedge, rms, n_pts, tip_px, tuple(zip(pts, normals)), std)
+
+
+def _row_bounds(ys, xs, tip_px, a, dr: int, rows: np.ndarray):
+    """Per row: the mask's first and last column, or where the axis crosses a row without mask."""
     idx = (int(tip_px[1]) + BEYOND_TIP_ROWS * dr - ys) * dr
     inside = (idx >= 0) & (idx < len(rows))
     lo_v = np.full(len(rows), np.inf)
@@ -334,21 +381,23 @@ def find_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blocked: np.n
     axis_x = tip_px[0] + (rows - tip_px[1]) * a[0] / a[1]
     lo = np.where(have, lo_v, axis_x)
     hi = np.where(have, hi_v, axis_x)
-    W, M, ok = grid_sections(rgb, rows, lo, hi, interior_colour(patch), cfg, blk)
-    use = ok & (W >= MIN_SECTION_WIDTH)
-    # the tip end: from the mask's tip row, follow the clean rows wide enough for edges outwards
+    return lo, hi
+
+
+def _drop_beyond_tip(use: np.ndarray) -> None:
+    """Clear `use` beyond the tip end: from the mask's tip row, follow the clean rows wide enough
+    for edges outwards (gaps of up to two rows, e.g. behind a background edge)."""
     k = BEYOND_TIP_ROWS
     while k > 0 and (use[k - 1] or (k > 2 and use[k - 3] and (use[k - 2] or k > 3 and use[k - 4]))):
-        k -= 1                                     # (gaps of up to two rows, e.g. behind a background edge)
+        k -= 1
     while k < len(use) and not use[k]:
         k += 1
     use[:k] = False
-    k_ok = np.flatnonzero(use)
-    if k_ok.size < cfg.min_flank_points:
-        return (f"only {int(k_ok.size)} clean cross-sections near the narrow end; need min_flank_points="
-                f"{cfg.min_flank_points} (occluded, low contrast or cluttered)")
-    # the taper ends where its width stops growing: a hinge W = w0 − β·max(k_j − k, 0) fitted to
-    # the chord lengths (rows counted from the tip), the hinge k_j searched on a half-row grid
+
+
+def _taper_end(k_ok: np.ndarray, W: np.ndarray) -> float:
+    """Row (counted from the tip) where the taper's width stops growing: a hinge W = w0 − β·max(k_j −
+    k, 0) fitted to the chord lengths, the hinge k_j searched on a half-row grid."""
     kf, Wf = k_ok.astype(float), W[k_ok]
     KJ = np.arange(kf[0] + 2.0, kf[-1] + 0.5, 0.5)
     best = (np.inf, float(k_ok[-1]))
@@ -365,15 +414,13 @@ def find_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blocked: np.n
         j = int(np.argmin(ssr))
         if np.isfinite(ssr[j]):
             best = (float(ssr[j]), float(KJ[j]))
-    k_end = best[1]
-    k_first = int(k_ok[0])
-    k_end -= max(2.0, cfg.exclude_base_frac * (k_end - k_first))
-    taper = k_ok[k_ok <= k_end]
-    r = rows[taper].astype(float)
-    tip_k = np.arange(max(0, k_first - 4), min(k_first + 3, len(rows)))
-    tip_ok = ok[tip_k]
-    xl, xr = (M - W / 2)[taper], (M + W / 2)[taper]
-    res = fit_grid_flanks(r, xl, xr, cfg, sampling, rows[tip_k][tip_ok], W[tip_k][tip_ok])
+    return best[1]
+
+
+def _fit_row_flanks(r, xl, xr, cfg: WedgeConfig, sampling: str, tip_rows, tip_w, a):
+    """`fit_grid_flanks` on the taper's rows; for straight (not aliased) edges again without the rows
+    next to the tip, where blur rounds it."""
+    res = fit_grid_flanks(r, xl, xr, cfg, sampling, tip_rows, tip_w)
     if isinstance(res, str):
         return res
     if res[5] == "area" and cfg.exclude_tip_px > 0:
@@ -383,8 +430,12 @@ def find_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blocked: np.n
             res2 = fit_grid_flanks(r[far], xl[far], xr[far], cfg, "area")
             if not isinstance(res2, str):
                 res = res2
-    lines, tip, std, rms, n_pts, _model = res
-    # wedge geometry in the working frame: edge directions towards the tip, outward normals
+    return res
+
+
+def _row_wedge(lines, dr: int):
+    """Wedge geometry of two edge lines x = a·(r − r̄) + b in the working frame: angle between them,
+    unit direction towards the tip, outward normals and a point on each."""
     dirs = [np.array([l[0], 1.0]) * dr for l in lines]
     dirs = [d / np.linalg.norm(d) for d in dirs]
     wedge = math.degrees(math.acos(float(np.clip(dirs[0] @ dirs[1], -1.0, 1.0))))
@@ -393,18 +444,17 @@ def find_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blocked: np.n
     normals = [np.array([-1.0, lines[0][0]]), np.array([1.0, -lines[1][0]])]
     normals = [v / np.linalg.norm(v) for v in normals]
     pts = [np.array([l[1], l[2]]) for l in lines]
-    if swap:
-        tip, u, tip_px = tip[::-1].copy(), u[::-1].copy(), tip_px[::-1].copy()
-        a = a[::-1].copy()
-        normals = [v[::-1].copy() for v in normals]
-        pts = [q[::-1].copy() for q in pts]
-        pix = pix[:, ::-1]
+    return wedge, u, normals, pts
+
+
+def _taper_reason(wedge, u, a, tip, tip_px, pix, std, n_rows: int, cfg: WedgeConfig) -> str:
+    """Why the fitted flanks are not the taper's tip ("" when they are)."""
     if wedge < cfg.min_wedge_deg:
         return (f"no taper: the edges near the narrow end are parallel ({wedge:.1f}° < min_wedge_deg="
                 f"{cfg.min_wedge_deg:g}); the tip is hidden, cut off or blunt")
     if wedge > cfg.max_wedge_deg:
         return f"taper flanks meet at {wedge:.1f}° > max_wedge_deg={cfg.max_wedge_deg:g}"
-    if float(u @ a) < 0.5 or float((tip - tip_px) @ a) < -max(3.0, 0.2 * len(r)):
+    if float(u @ a) < 0.5 or float((tip - tip_px) @ a) < -max(3.0, 0.2 * n_rows):
         return "taper flanks do not point along the patch's axis"
     gap = float(np.min(np.linalg.norm(pix - tip, axis=1)))
     if gap > cfg.max_tip_gap_px:
@@ -412,4 +462,4 @@ def find_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blocked: np.n
     if std > cfg.max_tip_std_px:
         return (f"tip too uncertain: predicted error {std:.2f} px > max_tip_std_px={cfg.max_tip_std_px:g} "
                 "(flanks seen only far from the tip, too few, or nearly parallel)")
-    return Wedge(tip, u, wedge, rms, n_pts, tip_px, tuple(zip(pts, normals)), std)
+    return ""
