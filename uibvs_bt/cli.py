@@ -1,4 +1,4 @@
-"""`uibvs` command line: run, validate, show, plugins, schema, report.
+"""`uibvs` command line: run, validate, show, plugins, schema, report, study.
 
 Exit codes: 0 success, 1 task failed, 2 invalid input, 130 interrupted (robot stopped, records kept).
 """
@@ -9,30 +9,13 @@ import json
 import sys
 from pathlib import Path
 
-import yaml
-
-from .registry import KINDS, Registry, default_registry
-from .rig import load_rig
+from .registry import KINDS, STUDIES, PluginError, Registry, default_registry
+from .rig import load_rig, parse_overrides
 from .runner import EXIT_INVALID, EXIT_OK, run_task
 from .tree.build import render_dot, render_text
 from .tree.schema import plugins_markdown, task_schema
 from .tree.source import Diagnostic, InvalidFile
 from .tree.spec import load_task, task_rig_file
-
-
-def _parse_sets(items: list[str]) -> tuple[dict, dict]:
-    """--set KEY=VALUE: task parameters, or `rig.<path>` for rig values (VALUE is YAML)."""
-    task, rig = {}, {}
-    for item in items:
-        if "=" not in item:
-            raise InvalidFile([Diagnostic(None, f"--set {item!r}: expected KEY=VALUE")])
-        key, value = item.split("=", 1)
-        parsed = yaml.safe_load(value) if value else ""
-        if key.startswith("rig."):
-            rig[key[4:]] = parsed
-        else:
-            task[key] = parsed
-    return task, rig
 
 
 def _seed_arg(text: str) -> int:
@@ -67,7 +50,7 @@ def cmd_run(args) -> int:
     _registry_problems(reg)
     task_file = Path(args.task)
     try:
-        task_sets, rig_sets = _parse_sets(args.set or [])
+        task_sets, rig_sets = parse_overrides(args.set or [])
         rig_file = _rig_path(args, task_file)
         if rig_file is None:
             raise InvalidFile([Diagnostic(None, f"{task_file}: no rig given",
@@ -186,6 +169,22 @@ def cmd_report(args) -> int:
     return EXIT_OK
 
 
+def cmd_study(args) -> int:
+    reg = default_registry()
+    if args.list or not args.name:
+        print("studies:")
+        for name in reg.names(STUDIES):
+            print(f"  {name:<20} {reg.plugins[STUDIES][name].description}")
+        _registry_problems(reg)
+        return EXIT_OK
+    try:
+        study = reg.get(STUDIES, args.name)
+    except PluginError as exc:
+        print(exc, file=sys.stderr)
+        return EXIT_INVALID
+    return int(study.factory(list(args.args)) or 0)
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="uibvs", description=__doc__.splitlines()[0])
     sub = ap.add_subparsers(dest="command", required=True)
@@ -235,6 +234,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("run_dir")
     p.add_argument("--plots", action="store_true", help="(re)make the plots")
     p.set_defaults(fn=cmd_report)
+
+    p = sub.add_parser("study", help="run a study (experiment program) by name with its own arguments",
+                       description="uibvs study NAME [ARGS ...] runs study NAME with ARGS "
+                                   "(uibvs study NAME --help lists them); --list or no NAME lists the studies")
+    p.add_argument("--list", action="store_true", help="list the installed studies")
+    p.add_argument("name", nargs="?", help="study name (see --list)")
+    p.add_argument("args", nargs=argparse.REMAINDER, help="arguments passed on to the study")
+    p.set_defaults(fn=cmd_study)
     return ap
 
 

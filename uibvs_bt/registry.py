@@ -1,4 +1,6 @@
-"""Plugin registries: leaves, robots, cameras and detectors found through entry points.
+"""Plugin registries: leaves, robots, cameras and detectors found through entry points, and the
+studies (experiment programs run by `uibvs study NAME ...`; a study entry point names a
+`main(argv) -> int` function).
 
 Built-in plugins register exactly like third-party ones (entry points in pyproject.toml). A
 plugin that fails to import is reported by name with its error and the rest still load; two
@@ -16,8 +18,9 @@ from typing import Any, Callable, Iterable
 
 from pydantic import BaseModel
 
-KINDS = ("leaves", "robots", "cameras", "detectors")
-SINGULAR = {"leaves": "leaf", "robots": "robot", "cameras": "camera", "detectors": "detector"}
+KINDS = ("leaves", "robots", "cameras", "detectors")     # the kinds tasks and rigs are made of
+STUDIES = "studies"                                       # experiment programs: main(argv) -> int
+SINGULAR = {"leaves": "leaf", "robots": "robot", "cameras": "camera", "detectors": "detector", STUDIES: "study"}
 GROUP_PREFIX = "uibvs_bt."
 
 
@@ -109,7 +112,7 @@ def did_you_mean(word: str, candidates: Iterable[str]) -> str | None:
 class Registry:
     """All plugins by kind. Build with `Registry.discover()` or programmatically with `add()`."""
 
-    plugins: dict[str, dict[str, PluginInfo]] = field(default_factory=lambda: {k: {} for k in KINDS})
+    plugins: dict[str, dict[str, PluginInfo]] = field(default_factory=lambda: {k: {} for k in KINDS + (STUDIES,)})
     failures: list[LoadFailure] = field(default_factory=list)
     duplicates: dict[tuple[str, str], list[str]] = field(default_factory=dict)
 
@@ -118,7 +121,7 @@ class Registry:
         """Load every entry point of the `uibvs_bt.<kind>` groups."""
         eps = entry_points or metadata.entry_points
         reg = cls()
-        for kind in KINDS:
+        for kind in KINDS + (STUDIES,):
             seen: set[tuple[str, str]] = set()
             for ep in eps(group=GROUP_PREFIX + kind):
                 dist = getattr(getattr(ep, "dist", None), "name", None) or "?"
@@ -136,7 +139,7 @@ class Registry:
 
     def add(self, kind: str, name: str, factory: Any, source: str = "<code>") -> None:
         if kind not in self.plugins:
-            raise PluginError(f"kind: expected one of {', '.join(KINDS)}, got {kind!r}")
+            raise PluginError(f"kind: expected one of {', '.join(self.plugins)}, got {kind!r}")
         existing = self.plugins[kind].get(name)
         if existing is not None and existing.factory is not factory:
             self.duplicates.setdefault((kind, name), [existing.source]).append(source)

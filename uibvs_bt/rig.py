@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import yaml
 from pydantic import BaseModel, ValidationError
 
 from .interfaces import RigContext, WallClock
@@ -67,6 +68,22 @@ def set_path(data: dict, dotted: str, value: Any) -> None:
             cur[p] = {}
         cur = cur[p]
     cur[parts[-1]] = value
+
+
+def parse_overrides(items: list[str]) -> tuple[dict, dict]:
+    """--set KEY=VALUE items: (task parameters, rig overrides); a key `rig.<path>` is a rig value
+    (its path goes to `load_rig`). VALUE is YAML; InvalidFile for an item without '='."""
+    task, rig = {}, {}
+    for item in items:
+        if "=" not in item:
+            raise InvalidFile([Diagnostic(None, f"--set {item!r}: expected KEY=VALUE")])
+        key, value = item.split("=", 1)
+        parsed = yaml.safe_load(value) if value else ""
+        if key.startswith("rig."):
+            rig[key[4:]] = parsed
+        else:
+            task[key] = parsed
+    return task, rig
 
 
 def load_rig(path: Path | str, registry: Registry, overrides: dict[str, Any] | None = None) -> RigSpec:
