@@ -37,7 +37,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from uibvs_bt.interfaces import Frame  # noqa: E402
 from uibvs_plugins.vision import BladeCentre, ConeVertex, TaperTip  # noqa: E402
-from uibvs_sim.dissector import dissector_world  # noqa: E402
+from uibvs_sim.worlds.dissector import dissector_world  # noqa: E402
 
 DETECTORS = {
     "cone": (lambda: ConeVertex({}), "cone_vertex", ("overhead", "side"), ("cone", "blade", "tray")),

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import yaml
 
-from uibvs_sim.exp1 import DEFAULT_RIG, DEFAULT_TASK, calibrate_once
+from uibvs_experiments.exp1 import DEFAULT_RIG, DEFAULT_TASK, calibrate_once
 
 
 def main() -> None:

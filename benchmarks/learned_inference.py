@@ -50,7 +50,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from uibvs_bt.interfaces import Frame  # noqa: E402
-from uibvs_learned.data import generate  # noqa: E402
+from uibvs_learned.training.data import generate  # noqa: E402
 from uibvs_plugins.vision import BladeCentre, TaperTip  # noqa: E402
 
 
@@ -71,7 +71,7 @@ def _accuracy(dets, ds, k):
 
 def _jitter(args) -> int:
     from uibvs_learned.plugin import LearnedKeypoint
-    from uibvs_sim.dissector import dissector_world
+    from uibvs_sim.worlds.dissector import dissector_world
 
     world = dissector_world(seed=0)
     stage = world.stage
@@ -106,8 +106,8 @@ def _screwcell(args) -> int:
     import torch
     from uibvs_learned.plugin import LearnedAxis, LearnedKeypoint
     from uibvs_plugins.vision_screw import ScrewAxis, ScrewdriverTip, ScrewHead, ShaftAxis
-    from uibvs_sim.screwcell import screw_image_positions, screwcell_world
-    from uibvs_sim.ur10 import angles_from_axis
+    from uibvs_sim.worlds.screwcell import screw_image_positions, screwcell_world
+    from uibvs_sim.models.ur10 import angles_from_axis
 
     world = screwcell_world(image_size=(640, 480), camera_angle_deg=args.angle)
     near = screw_image_positions(camera_angle_deg=args.angle)

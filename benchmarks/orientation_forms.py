@@ -9,8 +9,8 @@ import argparse
 
 import numpy as np
 
-from uibvs_sim.recipes import angle_deg, orientation_servo, position_servo
-from uibvs_sim.setups import ur10_setup
+from uibvs_experiments.recipes import angle_deg, orientation_servo, position_servo
+from uibvs_sim.worlds.projective import ur10_setup
 
 
 def main() -> None:

@@ -34,8 +34,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from uibvs_bt.interfaces import Frame  # noqa: E402
 from uibvs_plugins.vision_screw import ScrewAxis, ScrewdriverTip, ScrewHead, ShaftAxis  # noqa: E402
-from uibvs_sim.screwcell import screwcell_world  # noqa: E402
-from uibvs_sim.ur10 import angles_from_axis  # noqa: E402
+from uibvs_sim.worlds.screwcell import screwcell_world  # noqa: E402
+from uibvs_sim.models.ur10 import angles_from_axis  # noqa: E402
 
 DT = 1 / 30
 METRICS = ("tip", "shaft", "head", "shank", "screw ang")

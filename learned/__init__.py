@@ -1,15 +1,15 @@
 """Learned keypoint detectors (issue #6): domain-randomised training data from the rendered
 scenes, a small coarse-to-fine heatmap CNN (torch), its training, and detector plugins.
 
-    python -m uibvs_learned.data  --n 6000 --out runs/learned/train.npz     # render a data set
-    python -m uibvs_learned.train --data runs/learned/train.npz ...         # train, evaluate, ship
+    python -m uibvs_learned.training.data  --n 6000 --out runs/learned/train.npz     # render a data set
+    python -m uibvs_learned.training.train --data runs/learned/train.npz ...         # train, evaluate, ship
 
 Shipped weights: `dissector_keypoints` (EXP-1: forceps_tip, blade_centre) and
 `screwcell_keypoints` (EXP-2: tool_tip, and screw_head / screw_shank read in a window around a
 screw's approximate image position — `--scene screwcell` for the data; detectors
 `learned_keypoint` and `learned_axis`, rig rigs/screwcell_learned.yaml).
 
-Importing this package (or `uibvs_learned.data`, or `uibvs_learned.plugin` for the registry)
+Importing this package (or `uibvs_learned.training.data`, or `uibvs_learned.plugin` for the registry)
 does not import torch: only building a model or a learned detector does.
 """
 from __future__ import annotations

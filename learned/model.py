@@ -481,7 +481,7 @@ def load_weights(path: str | Path, device: str = "cpu") -> KeypointModel:
         shipped = ", ".join(shipped_weights()) or "none"
         raise WeightsError(f"weight file {str(path)!r} not found (looked for it as a path and in "
                            f"{p.parent if p.parent.name == 'weights' else 'uibvs_learned/weights'}; shipped: {shipped}). "
-                           "Train one with `python -m uibvs_learned.train`.")
+                           "Train one with `python -m uibvs_learned.training.train`.")
     try:
         blob = torch.load(p, map_location=device, weights_only=True)
     except Exception as exc:

@@ -10,7 +10,7 @@ description: >
   approximate image position (fractions of the image width and height, any resolution), here for
   the scene's cameras at 90 degrees, as for the OpenCV screw detectors: the model reads head and
   shank in a window around it. At another camera_angle_deg give new `near` positions
-  (python -m uibvs_sim.exp2 computes them for each angle). The learned screw axis joins two points
+  (uibvs study exp2 computes them for each angle). The learned screw axis joins two points
   ~16 px apart: a few tenths of a degree less accurate than `screw_axis` (see the model card
   learned/weights/screwcell_keypoints.md).
 frame_rate_hz: 30

@@ -7,7 +7,7 @@ description: >
   the tool) and each screw's head point and axis (head-and-shank silhouette model, angle from the
   shank to the head). Which screw is which is given per camera as its head's approximate image
   position (fractions of the image width and height, any resolution), here for the scene's cameras
-  at 90 degrees: at another camera_angle_deg give new `near` positions (python -m uibvs_sim.exp2
+  at 90 degrees: at another camera_angle_deg give new `near` positions (uibvs study exp2
   computes them for each angle). 640x480: the screw axes are limited by the pixel grid (a 4 px wide
   shank at 320x240, about 1 degree).
 frame_rate_hz: 30

@@ -1,55 +1,95 @@
-"""Plugin factories that put the projective worlds behind the rig interfaces.
+"""Plugin factories that put the simulated worlds behind the rig interfaces: the robots
+(`projective_stage`, `projective_ur10`, `rendered_dissector`, `rendered_ur10`), the cameras
+(`projective`, `rendered`) and the ground-truth detectors (`projected_point`, `projected_axis`).
 
 A rig builds the robot first: it creates the world, leaves it in ``context.shared["world"]`` and
 installs a `SimClock`, so the cameras and detectors built after it share one scene and one
 simulated time. Each factory is called as ``Factory(params, context)`` and the object it builds
-is itself the robot / camera / detector.
+is itself the robot / camera / detector. Rendered frames carry the image (what detectors on such
+a rig use) and the ground-truth projections (for tests and the `projected_point` cheat detectors).
+
+The rendering stack (pybullet) is imported when a rendered rig is built, not when the registry
+lists plugins.
 """
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, PositiveInt
 
 from uibvs_bt.interfaces import Detection, Frame, RigContext, validate_params
 
-from .world import ProjectiveCamera, ProjectiveWorld, SimClock, stage_world
+from .worlds.projective import ProjectiveCamera, ProjectiveWorld, SimClock, stage_world
+from .worlds.screws import screwdriving_world
 
 
-def _seed(params_seed: int | None, context: RigContext) -> int:
+def world_seed(params_seed: int | None, context: RigContext) -> int:
+    """A world's seed: its own parameter, else the rig's seed, else 0."""
     if params_seed is not None:
         return int(params_seed)
     return int(context.seed) if context.seed is not None else 0
 
 
-class _WorldParams(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+class SimPlugin:
+    """Base of every simulation plugin: ``Factory(params, context)`` validates `params` (a mapping
+    or a `Params` instance) and builds the plugin in the rig's `context` (`build`)."""
 
-    seed: int | None = Field(None, description="world seed; None uses the rig's seed, then 0")
-    noise_px: float = Field(0.0, ge=0.0, description="Gaussian pixel noise std of both cameras (px)")
-    camera_angle_deg: float = Field(90.0, gt=0.0, le=180.0,
-                                    description="angle between the two cameras' optical axes (deg)")
-    image_size: tuple[PositiveInt, PositiveInt] = Field((640, 480), description="camera image [width, height] (px)")
-    frame_rate_hz: float | None = Field(None, gt=0.0, description="camera frame rate = simulated tick rate "
-                                                                 "(Hz); None uses the rig's frame_rate_hz")
-    realtime_factor: float | None = Field(None, gt=0.0, description="pace the simulation against the wall "
-                                                                     "clock (1.0 = real time); None = as fast "
-                                                                     "as possible")
+    Params: type[BaseModel]      # each plugin declares its own
+
+    def __init__(self, params=None, context: RigContext | None = None):
+        p = validate_params(type(self), params)
+        self.build(p, RigContext() if context is None else context)
+
+    def build(self, p, context: RigContext) -> None:
+        raise NotImplementedError
 
 
-class _WorldRobot:
-    """Robot protocol by delegation to the world's robot; other attributes fall through to it."""
+# -- robot parameters, each written once ----------------------------------------------------------
+ImageSize = Annotated[tuple[PositiveInt, PositiveInt], Field(description="camera image [width, height] (px)")]
+FrameRate = Annotated[float | None, Field(gt=0.0, description="camera frame rate = simulated tick rate "
+                                                              "(Hz); None uses the rig's frame_rate_hz")]
+RealtimeFactor = Annotated[float | None, Field(gt=0.0, description="pace the simulation against the wall "
+                                                                   "clock (1.0 = real time); None = as fast "
+                                                                   "as possible")]
+ToolSpeedLimits = Annotated[list[float] | None, Field(
+    min_length=5, max_length=5, description="[x, y, z, alpha, beta] speed limits (mm/s, deg/s); "
+                                            "None keeps the arm's defaults")]
+ToolAccelLimits = Annotated[list[float] | None, Field(
+    min_length=5, max_length=5, description="[x, y, z, alpha, beta] acceleration limits "
+                                            "(mm/s², deg/s²); None keeps the arm's defaults")]
+NoiseStd = Annotated[float, Field(ge=0.0, description="Gaussian sensor noise std (0–255 intensity levels)")]
+BlurSigma = Annotated[float, Field(ge=0.0, description="Gaussian blur sigma (px)")]
+LensK1 = Annotated[float, Field(description="radial lens distortion k1 of both cameras (normalised coordinates)")]
+LensK2 = Annotated[float, Field(description="radial lens distortion k2 of both cameras (normalised coordinates)")]
+Supersample = Annotated[int | None, Field(ge=1, le=4, description="render at N× resolution and box-filter "
+                                                                  "down; None uses the scene file's")]
 
-    def _install(self, world: ProjectiveWorld, context: RigContext, frame_rate_hz: float | None,
-                 realtime_factor: float | None = None) -> None:
-        rate = frame_rate_hz or context.shared.get("frame_rate_hz", 30.0)
+
+def tool_limits(p) -> dict:
+    """The UR10Arm keywords of the tool speed / acceleration limits that are given."""
+    return {k: getattr(p, k) for k in ("tool_speed_limits", "tool_accel_limits") if getattr(p, k) is not None}
+
+
+# -- robots ------------------------------------------------------------------------------------------
+class WorldRobot(SimPlugin):
+    """Robot protocol by delegation to the world's robot; other attributes fall through to it.
+
+    A subclass builds its world (`build_world`); its `Params` has `seed`, `frame_rate_hz` and
+    `realtime_factor`."""
+
+    def build_world(self, p, seed: int):
+        raise NotImplementedError
+
+    def build(self, p, context: RigContext) -> None:
+        world = self.build_world(p, world_seed(p.seed, context))
+        rate = p.frame_rate_hz or context.shared.get("frame_rate_hz", 30.0)
         self.world = world
         self._robot = world.robot
         self.coordinate_names = tuple(world.robot.coordinate_names)
         self.coordinate_units = tuple(world.robot.coordinate_units)
         context.shared["world"] = world
-        context.clock = SimClock(world, 1.0 / rate, realtime_factor)
+        context.clock = SimClock(world, 1.0 / rate, p.realtime_factor)
 
     def coordinates(self) -> np.ndarray:
         return self._robot.coordinates()
@@ -82,49 +122,9 @@ class _WorldRobot:
         return getattr(robot, name)
 
 
-class ProjectiveStageRobot(_WorldRobot):
-    """Simulated micro stage (encoder counts) over a tray, with a cone and a blade (projective world)."""
+class ScrewdriverRobot(WorldRobot):
+    """A UR10 world robot whose world owns the screwdriver's rotation and the screw model."""
 
-    class Params(_WorldParams):
-        k1: float = Field(0.0, description="radial lens distortion k1 of both cameras")
-        speed_counts_s: float = Field(8000.0, gt=0.0, description="stage speed limit per axis (counts/s)")
-        accel_counts_s2: float = Field(40000.0, gt=0.0, description="stage acceleration limit per axis (counts/s²)")
-
-    def __init__(self, params=None, context: RigContext | None = None):
-        p = validate_params(type(self), params)
-        context = RigContext() if context is None else context
-        world = stage_world(seed=_seed(p.seed, context), noise_px=p.noise_px,
-                            camera_angle_deg=p.camera_angle_deg, k1=p.k1, speed_counts_s=p.speed_counts_s,
-                            accel_counts_s2=p.accel_counts_s2, image_size=tuple(p.image_size))
-        self._install(world, context, p.frame_rate_hz, p.realtime_factor)
-
-
-class ProjectiveUR10Robot(_WorldRobot):
-    """Simulated UR10 (5-DoF tool coordinates, spin) over a platform with three screws (projective world)."""
-
-    class Params(_WorldParams):
-        tool_speed_limits: list[float] | None = Field(
-            None, min_length=5, max_length=5, description="[x, y, z, alpha, beta] speed limits (mm/s, deg/s); "
-                                                          "None keeps the arm's defaults")
-        tool_accel_limits: list[float] | None = Field(
-            None, min_length=5, max_length=5, description="[x, y, z, alpha, beta] acceleration limits "
-                                                          "(mm/s², deg/s²); None keeps the arm's defaults")
-        spin_drive: Literal["bit", "wrist"] = Field(
-            "bit", description="what turns the screwdriver: a motorised bit (no end stop, as in the rendered "
-                               "cell) or wrist 3 (within its ±360° joint limit)")
-
-    def __init__(self, params=None, context: RigContext | None = None):
-        from .screwcell import screwdriving_world   # screwcell imports this module
-
-        p = validate_params(type(self), params)
-        context = RigContext() if context is None else context
-        arm_kw = {k: getattr(p, k) for k in ("tool_speed_limits", "tool_accel_limits") if getattr(p, k) is not None}
-        world = screwdriving_world(seed=_seed(p.seed, context), noise_px=p.noise_px,
-                                   camera_angle_deg=p.camera_angle_deg, image_size=tuple(p.image_size),
-                                   spin_drive=p.spin_drive, **arm_kw)
-        self._install(world, context, p.frame_rate_hz, p.realtime_factor)
-
-    # The world owns the screwdriver's rotation and the screw model (as in `rendered_ur10`).
     def stop(self) -> None:
         self.world.stop()
 
@@ -142,7 +142,107 @@ class ProjectiveUR10Robot(_WorldRobot):
         return self.world.spin_refusal()
 
 
-class ProjectiveCameraPlugin(ProjectiveCamera):
+class ProjectiveParams(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    seed: int | None = Field(None, description="world seed; None uses the rig's seed, then 0")
+    noise_px: float = Field(0.0, ge=0.0, description="Gaussian pixel noise std of both cameras (px)")
+    camera_angle_deg: float = Field(90.0, gt=0.0, le=180.0,
+                                    description="angle between the two cameras' optical axes (deg)")
+    image_size: ImageSize = (640, 480)
+    frame_rate_hz: FrameRate = None
+    realtime_factor: RealtimeFactor = None
+
+
+class ProjectiveStageRobot(WorldRobot):
+    """Simulated micro stage (encoder counts) over a tray, with a cone and a blade (projective world)."""
+
+    class Params(ProjectiveParams):
+        k1: float = Field(0.0, description="radial lens distortion k1 of both cameras")
+        speed_counts_s: float = Field(8000.0, gt=0.0, description="stage speed limit per axis (counts/s)")
+        accel_counts_s2: float = Field(40000.0, gt=0.0, description="stage acceleration limit per axis (counts/s²)")
+
+    def build_world(self, p, seed: int):
+        return stage_world(seed=seed, noise_px=p.noise_px, camera_angle_deg=p.camera_angle_deg, k1=p.k1,
+                           speed_counts_s=p.speed_counts_s, accel_counts_s2=p.accel_counts_s2,
+                           image_size=tuple(p.image_size))
+
+
+class ProjectiveUR10Robot(ScrewdriverRobot):
+    """Simulated UR10 (5-DoF tool coordinates, spin) over a platform with three screws (projective world)."""
+
+    class Params(ProjectiveParams):
+        tool_speed_limits: ToolSpeedLimits = None
+        tool_accel_limits: ToolAccelLimits = None
+        spin_drive: Literal["bit", "wrist"] = Field(
+            "bit", description="what turns the screwdriver: a motorised bit (no end stop, as in the rendered "
+                               "cell) or wrist 3 (within its ±360° joint limit)")
+
+    def build_world(self, p, seed: int):
+        return screwdriving_world(seed=seed, noise_px=p.noise_px, camera_angle_deg=p.camera_angle_deg,
+                                  image_size=tuple(p.image_size), spin_drive=p.spin_drive, **tool_limits(p))
+
+
+class RenderedDissectorRobot(WorldRobot):
+    """Rendered micro stage (encoder counts) with forceps, cone, blade and tray; cameras deliver images."""
+
+    class Params(BaseModel):
+        model_config = ConfigDict(extra="forbid")
+
+        scene: str | None = Field(None, description="scene file (path, or a name in uibvs_sim/scenes); "
+                                                    "None = dissector.yaml")
+        seed: int | None = Field(None, description="world seed (tip start, sensor noise); None uses the rig's "
+                                                   "seed, then 0")
+        image_size: ImageSize = (320, 240)
+        noise_std: NoiseStd = 0.0
+        blur_sigma: BlurSigma = 0.0
+        k1: LensK1 = 0.0
+        k2: LensK2 = 0.0
+        speed_counts_s: float = Field(2000.0, gt=0.0, description="stage speed limit per axis (counts/s; the "
+                                                                  "paper's 1–4 mm/s = 2000–8000)")
+        supersample: Supersample = None
+        frame_rate_hz: FrameRate = None
+        realtime_factor: RealtimeFactor = None
+
+    def build_world(self, p, seed: int):
+        from .worlds.dissector import dissector_world   # loads pybullet
+        return dissector_world(scene=p.scene, seed=seed, image_size=tuple(p.image_size), noise_std=p.noise_std,
+                               blur_sigma=p.blur_sigma, k1=p.k1, k2=p.k2, speed_counts_s=p.speed_counts_s,
+                               supersample=p.supersample)
+
+
+class RenderedUR10Robot(ScrewdriverRobot):
+    """Rendered UR10 screwdriving cell (5-DoF tool coordinates, screwdriver spin, three screws); cameras deliver images."""
+
+    class Params(BaseModel):
+        model_config = ConfigDict(extra="forbid")
+
+        scene: str | None = Field(None, description="scene file (path, or a name in uibvs_sim/scenes); "
+                                                    "None = screwcell.yaml")
+        seed: int | None = Field(None, description="world seed (tool start, sensor noise); None uses the rig's "
+                                                   "seed, then 0")
+        image_size: ImageSize = (320, 240)
+        camera_angle_deg: float | None = Field(None, ge=30.0, le=150.0, description="angle between the two "
+                                               "cameras' optical axes (deg); None uses the scene file's")
+        noise_std: NoiseStd = 0.0
+        blur_sigma: BlurSigma = 0.0
+        k1: LensK1 = 0.0
+        k2: LensK2 = 0.0
+        tool_speed_limits: ToolSpeedLimits = None
+        tool_accel_limits: ToolAccelLimits = None
+        supersample: Supersample = None
+        frame_rate_hz: FrameRate = None
+        realtime_factor: RealtimeFactor = None
+
+    def build_world(self, p, seed: int):
+        from .worlds.screwcell import screwcell_world   # loads pybullet when the world is built
+        return screwcell_world(scene=p.scene, seed=seed, image_size=tuple(p.image_size),
+                               camera_angle_deg=p.camera_angle_deg, noise_std=p.noise_std, blur_sigma=p.blur_sigma,
+                               k1=p.k1, k2=p.k2, supersample=p.supersample, **tool_limits(p))
+
+
+# -- cameras -----------------------------------------------------------------------------------------
+class ProjectiveCameraPlugin(SimPlugin, ProjectiveCamera):
     """Camera of the projective world: frames carry the pixels of every named point (no image)."""
 
     class Params(BaseModel):
@@ -157,9 +257,7 @@ class ProjectiveCameraPlugin(ProjectiveCamera):
     def accepts(world) -> bool:
         return isinstance(world, ProjectiveWorld)
 
-    def __init__(self, params=None, context: RigContext | None = None):
-        p = validate_params(type(self), params)
-        context = RigContext() if context is None else context
+    def build(self, p, context: RigContext) -> None:
         world = context.shared.get("world")
         if world is None or not self.accepts(world):
             raise ValueError(f"{self.kind} camera: no {self.kind} world in this rig; list a {self.kind} "
@@ -172,11 +270,28 @@ class ProjectiveCameraPlugin(ProjectiveCamera):
         if view not in world.cameras:
             raise ValueError(f"{self.kind} camera: view {view!r} not in the world (available: "
                              f"{', '.join(world.camera_names)})")
-        super().__init__(world, view, name=role if role is not None else view)
+        ProjectiveCamera.__init__(self, world, view, name=role if role is not None else view)
 
 
-def _known_names(context: RigContext | None) -> tuple[str, ...] | None:
-    world = None if context is None else context.shared.get("world")
+class RenderedCameraPlugin(ProjectiveCameraPlugin):
+    """Camera of a rendered world: frames carry the RGB image and the ground-truth point projections."""
+
+    kind = "rendered"
+    robots_hint = "rendered_dissector"
+
+    @staticmethod
+    def accepts(world) -> bool:
+        return callable(getattr(world, "render", None))
+
+    def grab(self) -> Frame:
+        w = self.world
+        return Frame(camera=self.name, index=w.frame_index, time_s=w.time_s, image=w.render(self.view),
+                     projections=w.project(self.view))
+
+
+# -- ground-truth detectors ----------------------------------------------------------------------------
+def _known_names(context: RigContext) -> tuple[str, ...] | None:
+    world = context.shared.get("world")
     return world.point_names if isinstance(world, ProjectiveWorld) else None
 
 
@@ -195,7 +310,7 @@ def _lookup(kind: str, names: list[str], frame: Frame) -> np.ndarray | Detection
     return np.array([proj[n] for n in names], dtype=float)
 
 
-def _check_names(names: list[str], context: RigContext | None) -> None:
+def _check_names(names: list[str], context: RigContext) -> None:
     """Fail at rig build time when a projective world is there to say the names are wrong."""
     known = _known_names(context)
     if known is None:
@@ -205,7 +320,7 @@ def _check_names(names: list[str], context: RigContext | None) -> None:
         raise ValueError(f"unknown point {bad[0]!r} (known: {', '.join(known)})")
 
 
-class ProjectedPointDetector:
+class ProjectedPointDetector(SimPlugin):
     """Reads named world points from a projective camera's frame (ground-truth pixels plus noise)."""
 
     class Params(BaseModel):
@@ -213,8 +328,7 @@ class ProjectedPointDetector:
 
         points: list[str] = Field(..., min_length=1, description="names of the world points to report, in order")
 
-    def __init__(self, params=None, context: RigContext | None = None):
-        p = validate_params(type(self), params)
+    def build(self, p, context: RigContext) -> None:
         self.points = list(p.points)
         _check_names(self.points, context)
 
@@ -225,7 +339,7 @@ class ProjectedPointDetector:
         return Detection(found=True, points=pts)
 
 
-class ProjectedAxisDetector:
+class ProjectedAxisDetector(SimPlugin):
     """Image direction from one named world point to another in a projective frame (e.g. a shaft)."""
 
     class Params(BaseModel):
@@ -234,8 +348,7 @@ class ProjectedAxisDetector:
         from_point: str = Field(..., description="name of the axis start point (points[0])")
         to_point: str = Field(..., description="name of the axis end point (points[1]); angle = atan2(dv, du)")
 
-    def __init__(self, params=None, context: RigContext | None = None):
-        p = validate_params(type(self), params)
+    def build(self, p, context: RigContext) -> None:
         self.names = [p.from_point, p.to_point]
         _check_names(self.names, context)
 
@@ -247,5 +360,6 @@ class ProjectedAxisDetector:
         return Detection(found=True, points=pts, angle=float(np.arctan2(d[1], d[0])))
 
 
-__all__ = ["ProjectiveStageRobot", "ProjectiveUR10Robot", "ProjectiveCameraPlugin", "ProjectedPointDetector",
-           "ProjectedAxisDetector"]
+__all__ = ["SimPlugin", "WorldRobot", "ScrewdriverRobot", "ProjectiveStageRobot", "ProjectiveUR10Robot",
+           "RenderedDissectorRobot", "RenderedUR10Robot", "ProjectiveCameraPlugin", "RenderedCameraPlugin",
+           "ProjectedPointDetector", "ProjectedAxisDetector", "world_seed"]

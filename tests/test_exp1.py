@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import yaml
 
-from uibvs_sim.exp1 import DEFAULT_RIG, DEFAULT_TASK, CalibrationRun, calibrate_once, table_markdown
+from uibvs_experiments.exp1 import DEFAULT_RIG, DEFAULT_TASK, CalibrationRun, calibrate_once, table_markdown
 
 COUNTS_PER_MM = 2000.0
 

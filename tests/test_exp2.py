@@ -14,8 +14,8 @@ import yaml
 
 from uibvs_bt import cli
 from uibvs_bt.record import load_run
-from uibvs_sim import exp2
-from uibvs_sim.exp2 import (DEFAULT_TASK, IMAGE_RIG, ROOT, TRUTH_RIG, ScrewdrivingRun, ScrewResult, drive_once,
+from uibvs_experiments import exp2
+from uibvs_experiments.exp2 import (DEFAULT_TASK, IMAGE_RIG, ROOT, TRUTH_RIG, ScrewdrivingRun, ScrewResult, drive_once,
                             table_markdown)
 
 PROJECTIVE_RIG = ROOT / "rigs" / "projective_ur10.yaml"
@@ -124,7 +124,7 @@ def test_misaligned_bit_is_refused_with_the_reason_and_drives_nothing(tmp_path, 
 def test_projective_ur10_plugin_has_the_screw_model_like_the_rendered_cell():
     from uibvs_bt.interfaces import RigContext, Robot, Spinner
     from uibvs_sim.plugins import ProjectiveUR10Robot
-    from uibvs_sim.screwcell import ScrewDrivingWorld
+    from uibvs_sim.worlds.screws import ScrewDrivingWorld
     ctx = RigContext(seed=0)
     robot = ProjectiveUR10Robot({}, ctx)
     w = robot.world

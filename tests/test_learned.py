@@ -16,7 +16,7 @@ torch = pytest.importorskip("torch")
 
 from uibvs_bt.interfaces import Frame, RigContext  # noqa: E402
 from uibvs_learned import DEFAULT_WEIGHTS, resolve_weights  # noqa: E402
-from uibvs_learned.data import KeypointDataset, generate  # noqa: E402
+from uibvs_learned.training.data import KeypointDataset, generate  # noqa: E402
 from uibvs_learned.model import WeightsError, load_weights  # noqa: E402
 from uibvs_learned.plugin import LearnedKeypoint, YoloBoxCentre  # noqa: E402
 
@@ -118,7 +118,7 @@ def test_missing_or_corrupt_weight_files_are_clear_errors(tmp_path):
 
 
 def test_short_training_run_lowers_the_loss(fresh):
-    from uibvs_learned.train import TrainConfig
+    from uibvs_learned.training.train import TrainConfig
 
     cfg = TrainConfig(coarse_steps=40, fine_steps=40, coarse_batch=8, fine_batch=16, lr=3e-3, warmup_steps=5)
     threads = torch.get_num_threads()
@@ -131,7 +131,7 @@ def test_short_training_run_lowers_the_loss(fresh):
 
 def _short_training(fresh, cfg):
     from uibvs_learned.model import KeypointModel, ModelConfig, NetConfig
-    from uibvs_learned.train import Batches, _stage_loss, train_stage
+    from uibvs_learned.training.train import Batches, _stage_loss, train_stage
 
     torch.manual_seed(0)
     model = KeypointModel(ModelConfig(cfg.keypoints, NetConfig((8, 8, 16, 16), 4), NetConfig((8, 8, 16, 16), 2)))
@@ -189,7 +189,7 @@ def test_pixel_training_settings_follow_the_work_size():
     the shipped models were trained with; at 640x480 the crop jitters double and the windowed reach
     is capped so the head stays well inside the (unchanged) 96 px crop."""
     from uibvs_learned.model import coarse_downsample_for
-    from uibvs_learned.train import TrainConfig
+    from uibvs_learned.training.train import TrainConfig
 
     a = TrainConfig().for_work_size((320, 240))
     assert (a.crop_jitter_px, a.recentred_jitter_px, a.window_radius_px, a.window_absent_px, a.crop_border_px) \
@@ -252,8 +252,8 @@ def test_yolo_box_centre_adapter(tmp_path, monkeypatch):
 
 def test_registry_and_core_packages_do_not_import_torch():
     code = ("import sys\n"
-            "import uibvs_bt.cli, uibvs_sim.rendered_plugins, uibvs_plugins.vision, uibvs_learned.plugin, "
-            "uibvs_learned.data\n"
+            "import uibvs_bt.cli, uibvs_sim.plugins, uibvs_plugins.vision, uibvs_learned.plugin, "
+            "uibvs_learned.training.data\n"
             "from uibvs_bt.registry import default_registry\n"
             "reg = default_registry()\n"
             "assert 'learned_keypoint' in reg.names('detectors') and 'yolo_box_centre' in reg.names('detectors')\n"

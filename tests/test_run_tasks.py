@@ -142,7 +142,7 @@ def test_sigint_stops_robot_and_keeps_records(tmp_path):
 
 
 def _tray_task(tmp_path, servo: str):
-    from uibvs_sim.world import stage_world
+    from uibvs_sim.worlds.projective import stage_world
     truth = stage_world(seed=4).ground_truth()
     above = truth["tray_above_counts"]["values"]
     task = tmp_path / "tray.yaml"

@@ -14,11 +14,12 @@ from uibvs_bt.registry import default_registry
 from uibvs_bt.rig import load_rig
 from uibvs_bt.runner import run_task
 from uibvs_bt.tree.spec import load_task
-from uibvs_sim.camera import angle_between_optical_axes_deg, rotation_about_axis
-from uibvs_sim.screwcell import (DEFAULT_SCENE, RenderedUR10Robot, ScrewModel, load_scene, screwcell_world,
-                                 screwdriving_world)
-from uibvs_sim.ur10 import angles_from_axis, axis_from_angles
-from uibvs_sim.ur10_urdf import BAND_LINK, TIP_CONE_LINK
+from uibvs_sim.models.camera import angle_between_optical_axes_deg, rotation_about_axis
+from uibvs_sim.models.ur10 import angles_from_axis, axis_from_angles
+from uibvs_sim.models.ur10_urdf import BAND_LINK, TIP_CONE_LINK
+from uibvs_sim.plugins import RenderedUR10Robot
+from uibvs_sim.worlds.screwcell import screwcell_world
+from uibvs_sim.worlds.screws import DEFAULT_SCENE, ScrewModel, load_scene, screwdriving_world
 
 ROOT = Path(__file__).resolve().parents[1]
 RIG = ROOT / "rigs" / "screwcell_rendered_truth.yaml"

@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 
 from uibvs_bt.servo import Outcome, Phase
-from uibvs_sim.recipes import (angle_deg, detect_goal, orientation_servo, position_servo,
+from uibvs_experiments.recipes import (angle_deg, detect_goal, orientation_servo, position_servo,
                                stage_point_servo)
-from uibvs_sim.setups import stage_setup, ur10_setup
+from uibvs_sim.worlds.projective import stage_setup, ur10_setup
 
 def test_stage_cameras_are_at_least_45_degrees_apart():
-    from uibvs_sim.camera import angle_between_optical_axes_deg
+    from uibvs_sim.models.camera import angle_between_optical_axes_deg
     for seed in range(5):
         s = stage_setup(seed=seed)
         assert angle_between_optical_axes_deg(*s.cameras) >= 45

@@ -4,7 +4,7 @@ import copy
 import numpy as np
 import pytest
 
-from uibvs_sim.camera import PinholeCamera, angle_between_optical_axes_deg, rotation_about_axis
+from uibvs_sim.models.camera import PinholeCamera, angle_between_optical_axes_deg, rotation_about_axis
 
 
 def simple_camera(**kw):

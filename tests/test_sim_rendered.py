@@ -6,11 +6,11 @@ import pytest
 from pydantic import ValidationError
 
 from uibvs_bt.interfaces import Camera, Frame, RigContext, Robot
-from uibvs_sim.camera import PinholeCamera
-from uibvs_sim.dissector import dissector_world, load_scene
-from uibvs_sim.render import Light, RenderCamera, RenderScene, rounded_cone_mesh, sphere_mesh
-from uibvs_sim.rendered_plugins import RenderedCameraPlugin, RenderedDissectorRobot
-from uibvs_sim.world import SimClock
+from uibvs_sim.models.camera import PinholeCamera
+from uibvs_sim.worlds.dissector import dissector_world, load_scene
+from uibvs_sim.worlds.render import Light, RenderCamera, RenderScene, rounded_cone_mesh, sphere_mesh
+from uibvs_sim.plugins import RenderedCameraPlugin, RenderedDissectorRobot
+from uibvs_sim.worlds.projective import SimClock
 
 SIZE = (160, 120)
 

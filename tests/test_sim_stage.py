@@ -3,9 +3,9 @@ import numpy as np
 import pytest
 
 from uibvs_bt.interfaces import Robot
-from uibvs_sim.camera import angle_between_optical_axes_deg
-from uibvs_sim.setups import stage_setup
-from uibvs_sim.stage import CartesianStage
+from uibvs_sim.models.camera import angle_between_optical_axes_deg
+from uibvs_sim.worlds.projective import stage_setup
+from uibvs_sim.models.stage import CartesianStage
 
 DT = 0.001  # s, trajectory sampling
 

@@ -3,9 +3,9 @@ import numpy as np
 import pytest
 
 from uibvs_bt.interfaces import Robot
-from uibvs_sim.camera import angle_between_optical_axes_deg
-from uibvs_sim.setups import UR10_HOME_Q, ur10_setup
-from uibvs_sim.ur10 import (UR10Arm, angles_from_axis, axis_from_angles, dh_transform, forward_kinematics,
+from uibvs_sim.models.camera import angle_between_optical_axes_deg
+from uibvs_sim.worlds.projective import UR10_HOME_Q, ur10_setup
+from uibvs_sim.models.ur10 import (UR10Arm, angles_from_axis, axis_from_angles, dh_transform, forward_kinematics,
                             geometric_jacobian)
 
 # Independent restatement of the published UR10 DH table (m -> mm).

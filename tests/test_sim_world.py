@@ -4,10 +4,10 @@ import pytest
 from pydantic import ValidationError
 
 from uibvs_bt.interfaces import Camera, Clock, Detection, Detector, Frame, RigContext, Robot, Spinner
-from uibvs_sim.camera import angle_between_optical_axes_deg
+from uibvs_sim.models.camera import angle_between_optical_axes_deg
 from uibvs_sim.plugins import (ProjectedAxisDetector, ProjectedPointDetector, ProjectiveCameraPlugin,
                                ProjectiveStageRobot, ProjectiveUR10Robot)
-from uibvs_sim.world import ProjectiveCamera, SimClock, stage_world, ur10_world
+from uibvs_sim.worlds.projective import ProjectiveCamera, SimClock, stage_world, ur10_world
 
 STAGE_POINTS = ("cone_vertex", "blade_centre", "tray_point", "tool_tip", "tool_shadow")
 UR10_POINTS = tuple(f"screw{i}_{p}" for i in (1, 2, 3) for p in ("head", "shank")) + ("tool_tip", "tool_shaft")

@@ -1,13 +1,13 @@
-"""The generated UR10 URDF is the arm of `uibvs_sim.ur10`: pybullet's link and tool frames equal
+"""The generated UR10 URDF is the arm of `uibvs_sim.models.ur10`: pybullet's link and tool frames equal
 the DH forward kinematics for random joints within the limits, the joint limits are the arm's,
 and the screwdriver's tip frame is `UR10Arm`'s tool transform."""
 import numpy as np
 import pytest
 
-from uibvs_sim.render import pb
-from uibvs_sim.ur10 import (DEFAULT_JOINT_LIMITS_DEG, DEFAULT_JOINT_SPEED_LIMITS_DEG_S, DH_A_MM, DH_ALPHA_RAD,
+from uibvs_sim.worlds.render import pb
+from uibvs_sim.models.ur10 import (DEFAULT_JOINT_LIMITS_DEG, DEFAULT_JOINT_SPEED_LIMITS_DEG_S, DH_A_MM, DH_ALPHA_RAD,
                             DH_D_MM, UR10Arm, dh_transform, forward_kinematics)
-from uibvs_sim.ur10_urdf import (BIT_JOINT, TOOL_LINK, UR10_JOINT_NAMES, UR10_LINK_NAMES, ScrewdriverGeometry,
+from uibvs_sim.models.ur10_urdf import (BIT_JOINT, TOOL_LINK, UR10_JOINT_NAMES, UR10_LINK_NAMES, ScrewdriverGeometry,
                                  write_ur10_urdf)
 
 REACH_MM = 1300.0
@@ -47,7 +47,7 @@ def rz(t):
 
 
 def dh_prefix(q, n):
-    """Base -> DH frame n (n = 0..6) from the DH table of sim/ur10.py."""
+    """Base -> DH frame n (n = 0..6) from the DH table of sim/models/ur10.py."""
     T = np.eye(4)
     for k in range(n):
         T = T @ dh_transform(DH_A_MM[k], DH_ALPHA_RAD[k], DH_D_MM[k], q[k])

@@ -14,7 +14,7 @@ import pytest
 
 from uibvs_bt.interfaces import Frame
 from uibvs_plugins.vision import BladeCentre, ConeVertex, TaperTip
-from uibvs_sim.dissector import dissector_world
+from uibvs_sim.worlds.dissector import dissector_world
 
 SIZE = (320, 240)
 # (goal, tip offset from the goal in mm): up to ~1 mm around/above the goals, where the servo ends

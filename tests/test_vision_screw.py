@@ -13,8 +13,8 @@ from uibvs_bt.interfaces import Detection, Frame
 from uibvs_bt.registry import default_registry
 from uibvs_bt.rig import build_rig, load_rig
 from uibvs_plugins.vision_screw import ScrewAxis, ScrewdriverTip, ScrewHead, ShaftAxis
-from uibvs_sim.screwcell import screwcell_world
-from uibvs_sim.ur10 import angles_from_axis
+from uibvs_sim.worlds.screwcell import screwcell_world
+from uibvs_sim.models.ur10 import angles_from_axis
 
 ROOT = Path(__file__).resolve().parents[1]
 DT = 1 / 30

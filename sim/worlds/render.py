@@ -66,7 +66,7 @@ def _import_pybullet_quietly():
 
 pb = _import_pybullet_quietly()
 
-from .camera import PinholeCamera
+from ..models.camera import PinholeCamera
 
 _TINY_SHADOW_MARGIN = 0.05      # TinyRenderer's hard-coded shadow test margin (render units)
 _MAX_SHADOW_MARGIN_USE = 0.9    # never ask the near-plane trick for more than 90 % of it

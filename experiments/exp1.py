@@ -1,8 +1,8 @@
 """EXP-1 experiment: repeat the dissector self-calibration at several speeds from random starts and
 compare the stored joint positions with the simulation's ground truth (the paper's Table I).
 
-    python -m uibvs_sim.exp1 [--runs 10] [--speeds 1 2 3 4] [--rig RIG] [--out DIR] [--bump]
-                             [--set [rig.]PATH=VALUE ...]
+    uibvs study exp1 [--runs 10] [--speeds 1 2 3 4] [--rig RIG] [--out DIR] [--bump]
+                     [--set [rig.]PATH=VALUE ...]       (or python -m uibvs_experiments.exp1 ...)
 
 Writes into OUT: `table.md` (a header naming task, rig and settings, then the mean and std of the error per point and speed, in mm, signed per
 axis and as a distance), `results.yaml` (every run), `scatter_<point>.png` (final positions on the
@@ -25,8 +25,9 @@ import yaml
 
 from uibvs_bt.record import load_run
 from uibvs_bt.registry import default_registry
-from uibvs_bt.rig import load_rig
+from uibvs_bt.rig import load_rig, parse_overrides
 from uibvs_bt.runner import run_task
+from uibvs_bt.tree.source import InvalidFile
 from uibvs_bt.tree.spec import load_task
 
 from . import REPO_ROOT as ROOT, repo_relative
@@ -185,7 +186,8 @@ def trajectory_and_velocity(run_dir: Path, out: Path) -> list[Path]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    """EXP-1: dissector self-calibration at several speeds vs ground truth (Table I)."""
+    ap = argparse.ArgumentParser(prog="uibvs study exp1", description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=10, help="runs per speed")
     ap.add_argument("--speeds", type=float, nargs="+", default=[1, 2, 3, 4], help="mm/s")
     ap.add_argument("--task", type=Path, default=DEFAULT_TASK)
@@ -199,15 +201,10 @@ def main(argv: list[str] | None = None) -> int:
                     help="task parameter (e.g. tolerance_px=0.5) or rig value "
                          "(e.g. rig.robot.params.image_size=[640,480])")
     args = ap.parse_args(argv)
-    task_params, extra = {}, {}
-    for item in args.set:
-        if "=" not in item:
-            ap.error(f"--set expects KEY=VALUE, got {item!r}")
-        k, v = item.split("=", 1)
-        if k.startswith("rig."):
-            extra[k[4:]] = yaml.safe_load(v)
-        else:
-            task_params[k] = yaml.safe_load(v)
+    try:
+        task_params, extra = parse_overrides(args.set)
+    except InvalidFile as exc:
+        ap.error(exc.diagnostics[0].message)
     args.out.mkdir(parents=True, exist_ok=True)
     header = (f"EXP-1: task `{repo_relative(args.task)}`, rig `{repo_relative(args.rig)}`"
               + "".join(f", {k}={v}" for k, v in {**task_params, **{f"rig.{k}": v for k, v in extra.items()}}.items())

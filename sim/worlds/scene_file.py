@@ -6,7 +6,7 @@ from pathlib import Path
 import yaml
 from pydantic import BaseModel, ValidationError
 
-SCENES_DIR = Path(__file__).resolve().parent / "scenes"
+SCENES_DIR = Path(__file__).resolve().parents[1] / "scenes"
 
 
 def load_scene_file(model: type[BaseModel], scene, default: Path, kind: str) -> tuple[BaseModel, str]:

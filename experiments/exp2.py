@@ -2,9 +2,9 @@
 angles and compare the aligned screwdriver poses with the simulation's ground truth (the paper's
 Table II), for the signed orientation feature, the paper's energy, or both.
 
-    python -m uibvs_sim.exp2 [--runs 10] [--angles 30 60 90 120 150] [--rig RIG]
-                             [--form signed|energy|both] [--image-size W H] [--out DIR] [--quick]
-                             [--set KEY=VALUE ...] [--replot] [--append]
+    uibvs study exp2 [--runs 10] [--angles 30 60 90 120 150] [--rig RIG]
+                     [--form signed|energy|both] [--image-size W H] [--out DIR] [--quick]
+                     [--set KEY=VALUE ...] [--replot] [--append]   (or python -m uibvs_experiments.exp2 ...)
 
 Rig: `--rig`, by default the task's own (`rigs/screwcell_rendered.yaml`: rendered cell,
 image-processing detectors, 640×480, about 7 minutes a run on one core, nearly all of it
@@ -50,12 +50,13 @@ import yaml
 
 from uibvs_bt.record import load_run
 from uibvs_bt.registry import default_registry
-from uibvs_bt.rig import load_rig
+from uibvs_bt.rig import load_rig, parse_overrides
 from uibvs_bt.runner import run_task
+from uibvs_bt.tree.source import InvalidFile
 from uibvs_bt.tree.spec import load_task, task_rig_file
+from uibvs_sim.models.ur10 import axis_from_angles
 
 from . import REPO_ROOT as ROOT, repo_relative
-from .ur10 import axis_from_angles
 
 DEFAULT_TASK = ROOT / "tasks" / "screwdriving.yaml"
 IMAGE_RIG = ROOT / "rigs" / "screwcell_rendered.yaml"
@@ -70,7 +71,7 @@ PHASES = ("align", "locate", "back off", "approach", "turn", "retract")
 def screw_hints(rig_file: Path, angle_deg: float) -> dict[str, list]:
     """Rig overrides giving every screw detector with a `near` parameter the scene's image
     positions of its screw at this camera angle (detector names start with the screw's name)."""
-    from .screwcell import screw_image_positions
+    from uibvs_sim.worlds.screwcell import screw_image_positions
     doc = yaml.safe_load(Path(rig_file).read_text()) or {}
     detectors = doc.get("detectors") or {}
     wanted = {name: b for name, b in detectors.items()
@@ -456,7 +457,8 @@ def load_results(path: Path, reevaluate: bool = True) -> tuple[list[Screwdriving
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    """EXP-2: UR10 screwdriving at several camera angles vs ground truth (Table II)."""
+    ap = argparse.ArgumentParser(prog="uibvs study exp2", description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=10, help="runs per angle (and form)")
     ap.add_argument("--angles", type=float, nargs="+", default=list(ANGLES), help="camera angles (deg)")
     ap.add_argument("--rig", type=Path, default=None,
@@ -482,15 +484,10 @@ def main(argv: list[str] | None = None) -> int:
         args.runs, args.angles = 1, [90.0]
     if args.runs < 1:
         ap.error("--runs must be >= 1")
-    task_params, extra = {}, {}
-    for item in args.set:
-        if "=" not in item:
-            ap.error(f"--set expects KEY=VALUE, got {item!r}")
-        k, v = item.split("=", 1)
-        if k.startswith("rig."):
-            extra[k[4:]] = yaml.safe_load(v)
-        else:
-            task_params[k] = yaml.safe_load(v)
+    try:
+        task_params, extra = parse_overrides(args.set)
+    except InvalidFile as exc:
+        ap.error(exc.diagnostics[0].message)
     if args.replot:
         runs, doc = load_results(args.out / "results.yaml")        # re-evaluated from the run folders
         print(write_outputs(runs, doc["angles_deg"], doc["forms"], args.out, Path(doc["rig"]), doc["rig_choice"],

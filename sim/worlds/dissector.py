@@ -4,27 +4,24 @@ and a tray, seen by two cameras as pybullet TinyRenderer images with shadows.
 `RenderedDissectorWorld` has the API of the projective `StageWorld` (robot, cameras, points,
 tool points, advance, project, ground_truth) and adds `render(camera)`, the image. The scene's
 geometry and appearance come from a YAML file (`scenes/dissector.yaml` by default), so other
-layouts need no code. Ground-truth pixels come from the same `PinholeCamera` the renderer uses.
-
-    python -m uibvs_sim.dissector [--frames 10]     # render times per frame
+layouts need no code. Ground-truth pixels come from the same `PinholeCamera` the renderer uses
+(render cameras, cache, projection: `RenderedWorld`).
 """
 from __future__ import annotations
 
-import argparse
 from typing import Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
 
-from .camera import PinholeCamera, rotation_about_axis
-from .render import (Light, Mesh, RenderCamera, RenderScene, box_corners, forceps_mesh, rounded_cone_mesh,
-                     time_renders, tray_mesh)
+from ..models.camera import PinholeCamera, rotation_about_axis
+from ..models.stage import CartesianStage
+from .projective import StageWorld, shadow_on_plane, tray_z_counts
+from .render import Light, Mesh, box_corners, forceps_mesh, rounded_cone_mesh, tray_mesh
+from .rendered import RGB, VISIBILITY_MARGIN, LightSpec, RenderedWorld, RenderSpec, Spec, Vec2, Vec3, check_image_size, in_view
 from .scene_file import SCENES_DIR, load_scene_file
-from .stage import CartesianStage
-from .world import StageWorld, _shadow, _tray_z_counts
 
 DEFAULT_SCENE = SCENES_DIR / "dissector.yaml"
-_VISIBILITY_MARGIN = 0.05      # of the image's short side
 _DECAL_GAP_MM = 0.004          # planar shadows float this far above the tray's top (against z-fighting)
 
 
@@ -55,16 +52,7 @@ def planar_shadow_mesh(mesh: Mesh, rotation, light_dir) -> Mesh:
 
 
 # -- the scene file ------------------------------------------------------------------------------------
-Vec2 = tuple[float, float]
-Vec3 = tuple[float, float, float]
-RGB = tuple[int, int, int]
-
-
-class _Spec(BaseModel):
-    model_config = ConfigDict(extra="forbid")
-
-
-class TraySpec(_Spec):
+class TraySpec(Spec):
     centre_xy_mm: Vec2 = Field((0.0, 0.0), description="tray centre (x, y)")
     size_mm: Vec2 = Field(..., description="tray extent along x and y")
     thickness_mm: float = Field(2.0, gt=0, description="box thickness below the top surface")
@@ -72,7 +60,7 @@ class TraySpec(_Spec):
     rgb: RGB = Field(..., description="colour")
 
 
-class ConeSpec(_Spec):
+class ConeSpec(Spec):
     base_centre_xy_mm: Vec2 = Field(..., description="base centre on the tray (x, y)")
     base_radius_mm: float = Field(..., gt=0, description="base radius")
     height_mm: float = Field(..., gt=0, description="base to geometric vertex")
@@ -80,7 +68,7 @@ class ConeSpec(_Spec):
     rgb: RGB = Field(..., description="colour")
 
 
-class BladeSpec(_Spec):
+class BladeSpec(Spec):
     centre_xy_mm: Vec2 = Field(..., description="plate centre (x, y); it stands on the tray")
     width_mm: float = Field(..., gt=0, description="plate width (horizontal)")
     height_mm: float = Field(..., gt=0, description="plate height (vertical)")
@@ -91,14 +79,14 @@ class BladeSpec(_Spec):
     rgb: RGB = Field(..., description="colour")
 
 
-class ForcepsSpec(_Spec):
+class ForcepsSpec(Spec):
     shaft_radius_mm: float = Field(..., gt=0, description="shaft radius")
     shaft_length_mm: float = Field(..., gt=0, description="shaft length above the taper")
     taper_length_mm: float = Field(..., gt=0, description="length of the conical tip")
     rgb: RGB = Field(..., description="colour")
 
 
-class StageSpec(_Spec):
+class StageSpec(Spec):
     counts_per_mm: float = Field(2000.0, gt=0, description="encoder counts per mm")
     limits_counts: tuple[Vec2, Vec2, Vec2] = Field(..., description="travel limits per axis (counts)")
     tip_at_origin_counts: Vec3 = Field(..., description="counts that put the tip at the world origin")
@@ -106,13 +94,13 @@ class StageSpec(_Spec):
     accel_counts_s2: float = Field(20000.0, gt=0, description="acceleration limit per axis")
 
 
-class StartSpec(_Spec):
+class StartSpec(Spec):
     centre_mm: Vec3 = Field(..., description="centre of the start box")
     half_size_mm: Vec3 = Field(..., description="half extents of the start box")
     cone_distance_mm: Vec2 = Field((3.0, 5.0), description="allowed distance of the start from the cone vertex")
 
 
-class CameraSpec(_Spec):
+class CameraSpec(Spec):
     target_mm: Vec3 = Field(..., description="point on the optical axis at `distance_mm`")
     distance_mm: float = Field(..., gt=0, description="camera centre to target")
     azimuth_deg: float = Field(..., description="compass direction of the view (from +x towards +y)")
@@ -121,28 +109,16 @@ class CameraSpec(_Spec):
     field_of_view_mm: float = Field(..., gt=0, description="scene extent across the image's short side at the target")
 
 
-class LightSpec(_Spec):
-    tilt_deg: float = Field(..., gt=0, lt=80, description="light direction from the vertical")
-    azimuth_deg: float = Field(..., description="compass direction from the scene to the light")
-    ambient: float = Field(0.35, ge=0, description="ambient coefficient")
-    diffuse: float = Field(0.75, ge=0, description="diffuse coefficient")
-    specular: float = Field(0.0, ge=0, description="specular coefficient")
-
-
-class RenderSpec(_Spec):
-    background_rgb: RGB = Field((225, 228, 232), description="colour where no body is")
+class DissectorRenderSpec(RenderSpec):
     shadows: Literal["planar", "shadow_map", "none"] = Field(
         "planar", description="planar: every body's shadow on the tray drawn as its exact projection along "
                               "the light (geometry as sharp as the bodies'); shadow_map: TinyRenderer's "
                               "shadow map (blocky at this scale, ~1 px off); none")
     shadow_darkness: float = Field(0.5, gt=0, lt=1, description="planar: fraction of the lit tray's "
                                                                 "brightness a shadow removes")
-    shadow_bias_texels: float = Field(1.0, gt=0, description="shadow_map: shadow test margin in shadow-map "
-                                                             "texels")
-    supersample: int = Field(1, ge=1, le=4, description="render at N x resolution and box-filter down")
 
 
-class DissectorScene(_Spec):
+class DissectorScene(Spec):
     """The scene file: every length in mm, world z up."""
 
     units: Literal["mm"] = Field("mm", description="length unit of every value")
@@ -156,7 +132,7 @@ class DissectorScene(_Spec):
     tray_approach_offset_counts: Vec3 = Field(..., description="blade centre -> point above the tray (counts)")
     cameras: dict[str, CameraSpec] = Field(..., min_length=1, description="cameras by name")
     light: LightSpec
-    render: RenderSpec = Field(default_factory=RenderSpec)
+    render: DissectorRenderSpec = Field(default_factory=DissectorRenderSpec)
 
 
 def load_scene(scene=None) -> tuple[DissectorScene, str]:
@@ -191,7 +167,7 @@ def _camera(name: str, spec: CameraSpec, image_size, k1: float, k2: float) -> Pi
 
 
 # -- the world -----------------------------------------------------------------------------------------
-class RenderedDissectorWorld(StageWorld):
+class RenderedDissectorWorld(RenderedWorld, StageWorld):
     """The dissector stage world with pybullet images.
 
     Static points: `cone_vertex` (the cone's GEOMETRIC vertex, above its rounded apex),
@@ -206,28 +182,22 @@ class RenderedDissectorWorld(StageWorld):
                  supersample: int | None = None, source: str = "<spec>"):
         self.spec = spec
         self.source = source
-        light = Light.from_angles(spec.light.tilt_deg, spec.light.azimuth_deg, ambient=spec.light.ambient,
-                                  diffuse=spec.light.diffuse, specular=spec.light.specular)
+        light = spec.light.light()
         tray_z = spec.tray.top_z_mm
         cone_base = np.array([*spec.cone.base_centre_xy_mm, tray_z])
         self.approach_counts = np.asarray(approach_counts, dtype=float)
         ax, ay = self.approach_counts[:2]
-        tray_counts = np.array([ax, ay, _tray_z_counts(stage, tray_z, (ax, ay))])
+        tray_counts = np.array([ax, ay, tray_z_counts(stage, tray_z, (ax, ay))])
         points = {"cone_vertex": cone_base + [0.0, 0.0, spec.cone.height_mm],
                   "blade_centre": _blade_goal(spec),
                   "tray_point": stage.tip_world(tray_counts)}
         points["tray_point"][2] = tray_z
         super().__init__(stage, cameras, points, tray_z, light.direction_w, seed)
 
-        supersample = spec.render.supersample if supersample is None else int(supersample)
-        fx_min = min(c.fx for c in self.cameras.values()) * supersample
         reach = max(s.distance_mm for s in spec.cameras.values())
-        # Render unit: big enough that TinyRenderer's fixed 0.05-unit shadow margin can hold the
-        # bias a light ~2.5 camera distances away needs (see render.py).
-        nominal_bias = spec.render.shadow_bias_texels * 2.5 * reach / fx_min
-        self.scene = RenderScene(light, spec.render.background_rgb, shadows=spec.render.shadows == "shadow_map",
-                                 unit_mm=max(1.0, nominal_bias / 0.045),
-                                 shadow_bias_texels=spec.render.shadow_bias_texels)
+        # the shadow map's light stands ~2.5 camera distances away
+        supersample = self.open_scene(light, spec.render, spec.render.shadows == "shadow_map", 2.5, reach,
+                                      supersample)
         self._planar = spec.render.shadows == "planar"
         t = spec.tray
         tc = np.array([*t.centre_xy_mm, tray_z])
@@ -255,25 +225,13 @@ class RenderedDissectorWorld(StageWorld):
                                            ("forceps", forceps, (self.robot.tip_world(), np.eye(3)))):
                 self.scene.add_mesh(f"{name}_shadow", planar_shadow_mesh(mesh, rot, self.light_dir), shade,
                                     self._shadow_origin(pos), caster=False)
-        root = np.random.SeedSequence([0 if seed is None else int(seed), 0xD155])
-        self.render_cameras = {name: RenderCamera(cam, blur_sigma, noise_std, seed=child, supersample=supersample)
-                               for (name, cam), child in zip(self.cameras.items(), root.spawn(len(self.cameras)))}
-        self._cache: dict[str, tuple[tuple, np.ndarray]] = {}
-        self.renders = 0          # pybullet renders so far (the cache saves the others)
+        self.open_render_cameras(seed, 0xD155, blur_sigma, noise_std, supersample)
 
     def _shadow_origin(self, body_origin_w) -> np.ndarray:
         """Where a body's planar-shadow mesh goes: its origin projected along the light onto the tray."""
-        return _shadow(np.asarray(body_origin_w, float), self.spec.tray.top_z_mm, self.light_dir)
+        return shadow_on_plane(np.asarray(body_origin_w, float), self.spec.tray.top_z_mm, self.light_dir)
 
     # -- ground truth ----------------------------------------------------------------------------
-    def project(self, camera_name: str) -> dict[str, np.ndarray]:
-        """Ideal ground-truth pixels (lens distortion, no noise) of every point; NaN where not visible."""
-        cam = self.camera(camera_name)
-        pts = self.all_points()
-        px, vis = cam.project_ideal(np.array(list(pts.values())))
-        px = np.where(vis[:, None], px, np.nan)
-        return {name: px[i].copy() for i, name in enumerate(pts)}
-
     def approach_world(self) -> np.ndarray:
         """Tip position (mm) at blade counts + tray_approach_offset_counts."""
         return self.stage.tip_world(self.approach_counts)
@@ -289,30 +247,17 @@ class RenderedDissectorWorld(StageWorld):
         return gt
 
     # -- images ----------------------------------------------------------------------------------
-    def render(self, camera_name: str) -> np.ndarray:
-        """RGB uint8 (H, W, 3) of one camera at the current state (one exposure per frame).
+    def frame_state(self) -> tuple:
+        return (self.frame_index, self.robot.tip_world().tobytes())
 
-        The forceps body is put at the stage's tip first. A second call in the same frame, with
-        the tip and the camera unchanged, returns the same exposure without rendering again.
-        """
-        rc = self.render_cameras.get(camera_name)
-        if rc is None:
-            self.camera(camera_name)  # ValueError listing the cameras
-        cam = rc.camera
+    def pose_scene(self) -> None:
+        """The forceps body (and its planar shadow) at the stage's tip."""
         tip = self.robot.tip_world()
-        key = (self.frame_index, tip.tobytes(), cam.R_cw.tobytes(), cam.t_cw.tobytes())
-        hit = self._cache.get(camera_name)
-        if hit is not None and hit[0] == key:
-            return hit[1].copy()
         self.scene.set_pose("forceps", tip)
         if self._planar:
             self.scene.set_pose("forceps_shadow", self._shadow_origin(tip))
-        img = rc.render(self.scene, light_anchor_w=tip)
-        self.renders += 1
-        self._cache[camera_name] = (key, img)
-        return img.copy()
 
-    def visibility_problems(self, margin_frac: float = _VISIBILITY_MARGIN) -> list[str]:
+    def visibility_problems(self, margin_frac: float = VISIBILITY_MARGIN) -> list[str]:
         """What the layout must show but a camera does not (within a margin): [] when all is well."""
         s = self.spec
         tray_z = s.tray.top_z_mm
@@ -326,18 +271,9 @@ class RenderedDissectorWorld(StageWorld):
                 "tray_approach_shadow": self.shadow_of(approach), "tool_tip": tip, "tool_shadow": self.shadow_of(tip)}
         must.update({f"cone_rim{i}": p for i, p in enumerate(rim)})
         must.update({f"blade_corner{i}": p for i, p in enumerate(self.scene.corners_w("blade"))})
-        problems = []
-        for name, cam in self.cameras.items():
-            m = margin_frac * min(cam.width, cam.height)
-            px, vis = cam.project_ideal(np.array(list(must.values())))
-            ok = vis & (px[:, 0] >= m) & (px[:, 0] <= cam.width - 1 - m) & (px[:, 1] >= m) \
-                & (px[:, 1] <= cam.height - 1 - m)
-            problems += [f"{name}: {p} not in view" for p, good in zip(must, ok) if not good]
-        return problems
-
-    def close(self) -> None:
-        """Release the pybullet client (also done when the world is garbage-collected)."""
-        self.scene.close()
+        names = list(must)
+        return [f"{cam}: {names[i]} not in view" for cam, i in in_view(self.cameras, np.array(list(must.values())),
+                                                                          margin_frac)]
 
 
 def dissector_world(scene=None, seed: int = 0, image_size=(320, 240), noise_std: float = 0.0,
@@ -350,13 +286,7 @@ def dissector_world(scene=None, seed: int = 0, image_size=(320, 240), noise_std:
     `noise_std` is in 0–255 intensity levels, `blur_sigma` in pixels; k1, k2 distort both cameras.
     """
     spec, source = load_scene(scene)
-    try:
-        size = tuple(int(s) for s in image_size)
-        ok = len(size) == 2 and all(s > 0 and s == float(v) for s, v in zip(size, image_size))
-    except (TypeError, ValueError):
-        ok = False
-    if not ok:
-        raise ValueError(f"image_size: expected (width, height) positive integers, got {image_size!r}")
+    size = check_image_size(image_size)
     st = spec.stage
     axes = _rot_xyz(st.rotation_deg)
     origin = -axes @ (np.asarray(st.tip_at_origin_counts, dtype=float) / st.counts_per_mm)
@@ -370,13 +300,7 @@ def dissector_world(scene=None, seed: int = 0, image_size=(320, 240), noise_std:
     tray_z = spec.tray.top_z_mm
 
     def visible(p_w) -> bool:
-        pts = np.vstack([p_w, _shadow(p_w, tray_z, light.direction_w)])
-        for c in cams.values():
-            m = _VISIBILITY_MARGIN * min(c.width, c.height)
-            px, vis = c.project_ideal(pts)
-            if not (np.all(vis) and np.all(px >= m) and np.all(px <= [c.width - 1 - m, c.height - 1 - m])):
-                return False
-        return True
+        return not in_view(cams, np.vstack([p_w, shadow_on_plane(p_w, tray_z, light.direction_w)]))
 
     if start is None:
         rng = np.random.default_rng([int(seed), 0x57A7])
@@ -407,36 +331,5 @@ def dissector_world(scene=None, seed: int = 0, image_size=(320, 240), noise_std:
     return world
 
 
-def render_times(image_sizes=((320, 240), (640, 480)), frames: int = 10, supersample: int = 1) -> dict:
-    """Mean seconds per rendered frame (shadows on) per image size and camera, tip moving each frame."""
-    out = {}
-    for size in image_sizes:
-        w = dissector_world(image_size=size, supersample=supersample)
-        for name in w.camera_names:
-            step = iter(range(10 ** 6))
-
-            def one():
-                w.robot.command(w.robot.coordinates() + [0.0, 0.0, 40.0 * ((next(step) % 2) * 2 - 1)])
-                w.advance(0.05)
-                return w.render(name)
-            out[(tuple(size), name)] = time_renders(one, frames)
-        w.close()
-    return out
-
-
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(description="Render times of the dissector scene (TinyRenderer, shadows on).")
-    ap.add_argument("--frames", type=int, default=10)
-    ap.add_argument("--supersample", type=int, default=1)
-    args = ap.parse_args(argv)
-    for (size, cam), s in render_times(frames=args.frames, supersample=args.supersample).items():
-        print(f"{size[0]}x{size[1]} {cam:9s} {1000 * s:7.1f} ms/frame (supersample {args.supersample})")
-    return 0
-
-
-if __name__ == "__main__":  # pragma: no cover
-    raise SystemExit(main())
-
-
-__all__ = ["RenderedDissectorWorld", "DissectorScene", "dissector_world", "load_scene", "render_times",
-           "DEFAULT_SCENE"]
+__all__ = ["RenderedDissectorWorld", "DissectorScene", "DissectorRenderSpec", "dissector_world", "load_scene",
+           "planar_shadow_mesh", "DEFAULT_SCENE"]

@@ -1,7 +1,7 @@
 """Keypoint training data from the rendered scenes, with domain randomisation (paper §ML:
 "translation, scaling, rotation, lighting change, defocus blur, and background replacement").
 
-    python -m uibvs_learned.data --n 6000 --out runs/learned/train.npz [--seed 0] [--workers 2]
+    python -m uibvs_learned.training.data --n 6000 --out runs/learned/train.npz [--seed 0] [--workers 2]
                                  [--recipe randomised|nominal] [--preview DIR]
 
 One *state* is a randomised scene seen by every camera of the scene; each camera's view is one
@@ -438,7 +438,7 @@ def _in_image(cam, point) -> bool:
 
 
 class DissectorAdapter:
-    """Randomised states of the rendered dissector scene (`uibvs_sim.dissector`).
+    """Randomised states of the rendered dissector scene (`uibvs_sim.worlds.dissector`).
 
     One instance is one layout (one pybullet world); `nominal` light/cameras when the recipe's
     ranges are zero. Light and tray colours from the scene file are the nominal appearance.
@@ -447,8 +447,8 @@ class DissectorAdapter:
     keypoints = DISSECTOR_KEYPOINTS
 
     def __init__(self, recipe: DissectorRecipe, rng: np.random.Generator, image_size=(320, 240), scene=None):
-        from uibvs_sim.dissector import dissector_world, load_scene
-        from uibvs_sim.render import Light, RenderCamera
+        from uibvs_sim.worlds.dissector import dissector_world, load_scene
+        from uibvs_sim.worlds.render import Light, RenderCamera
 
         self._Light, self._RenderCamera = Light, RenderCamera
         self.recipe = recipe
@@ -474,7 +474,7 @@ class DissectorAdapter:
         self.tray_z = s.tray.top_z_mm
         b = s.blade
         yaw = np.deg2rad(b.yaw_deg)
-        from uibvs_sim.camera import rotation_about_axis
+        from uibvs_sim.models.camera import rotation_about_axis
         self.blade_rot = rotation_about_axis([0, 0, 1], yaw)
         self.blade_box = BoxSolid(np.array([*b.centre_xy_mm, self.tray_z + 0.5 * b.height_mm]), self.blade_rot,
                                   np.array([0.5 * b.width_mm, 0.5 * b.thickness_mm, 0.5 * b.height_mm]))
@@ -524,7 +524,7 @@ class DissectorAdapter:
         return self._Light(self.world.light_dir.copy(), ambient=amb, diffuse=dif, specular=0.0)
 
     def _camera(self, name: str, rng):
-        from uibvs_sim.camera import PinholeCamera
+        from uibvs_sim.models.camera import PinholeCamera
         r, c = self.recipe, self.spec.cameras[name]
         W, H = self.image_size
         az = np.deg2rad(c.azimuth_deg + rng.uniform(-1, 1) * r.camera_azimuth_deg)
@@ -755,7 +755,7 @@ class FrustumSolid(Solid):
 
 @dataclass
 class ScrewHeadSolid(Solid):
-    """The screw head of `uibvs_sim.screwcell`: a cylinder of `radius` from `height` below the head
+    """The screw head of `uibvs_sim.worlds.screwcell`: a cylinder of `radius` from `height` below the head
     point up to 0.4 `height` below it, then an elliptic dome up to the head point (on `axis`)."""
 
     point: np.ndarray
@@ -785,14 +785,14 @@ def _perpendiculars(axis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def _tilted(axis: np.ndarray, angle_deg: float, rng) -> np.ndarray:
     """`axis` turned by angle_deg towards a random direction."""
-    from uibvs_sim.camera import rotation_about_axis
+    from uibvs_sim.models.camera import rotation_about_axis
     e1, e2 = _perpendiculars(axis)
     phi = rng.uniform(0, 2 * np.pi)
     return rotation_about_axis(np.cos(phi) * e1 + np.sin(phi) * e2, np.deg2rad(angle_deg)) @ axis
 
 
 class ScrewcellAdapter:
-    """Randomised states of the rendered UR10 screw cell (`uibvs_sim.screwcell`, EXP-2).
+    """Randomised states of the rendered UR10 screw cell (`uibvs_sim.worlds.screwcell`, EXP-2).
 
     One instance is one layout — one pybullet world (`screwcell_world` from a modified scene: key
     colours on the platform and background, screws moved, tilted and recoloured, one of a few arm
@@ -826,8 +826,9 @@ class ScrewcellAdapter:
     axes = SCREWCELL_AXES
 
     def __init__(self, recipe: ScrewcellRecipe, rng: np.random.Generator, image_size=(320, 240), scene=None):
-        from uibvs_sim.render import Light, RenderCamera
-        from uibvs_sim.screwcell import load_scene, screwcell_world
+        from uibvs_sim.worlds.render import Light, RenderCamera
+        from uibvs_sim.worlds.screwcell import screwcell_world
+        from uibvs_sim.worlds.screws import load_scene
 
         self._Light, self._RenderCamera = Light, RenderCamera
         self.recipe = recipe
@@ -863,7 +864,7 @@ class ScrewcellAdapter:
                                      np.array([hx, hy, 0.5 * p.thickness_mm]))
         self.platform_corners = np.array([[cx - hx, cy - hy, p.top_z_mm], [cx + hx, cy - hy, p.top_z_mm],
                                           [cx + hx, cy + hy, p.top_z_mm], [cx - hx, cy + hy, p.top_z_mm]])
-        from uibvs_sim.ur10_urdf import BIT_JOINT, UR10_JOINT_NAMES, UR10_LINK_NAMES
+        from uibvs_sim.models.ur10_urdf import BIT_JOINT, UR10_JOINT_NAMES, UR10_LINK_NAMES
         self._joint_names, self._bit_joint = UR10_JOINT_NAMES, BIT_JOINT
         self._arm_links = ("base",) + tuple(UR10_LINK_NAMES)
 
@@ -916,7 +917,7 @@ class ScrewcellAdapter:
 
     def _cameras(self, rng, size) -> dict:
         """Both cameras as `screwcell.camera_pair` builds them at the layout's angle, jittered."""
-        from uibvs_sim.camera import PinholeCamera, rotation_about_axis
+        from uibvs_sim.models.camera import PinholeCamera, rotation_about_axis
         r, c = self.recipe, self.spec.cameras
         W, H = size
         az = np.deg2rad(c.bisector_azimuth_deg + rng.uniform(-1, 1) * r.bisector_azimuth_deg)
@@ -982,7 +983,7 @@ class ScrewcellAdapter:
         names = list(self.world.screw_states)
         sr = self.spec.start_region
         lim = arm.joint_limits_rad
-        from uibvs_sim.ur10 import angles_from_axis
+        from uibvs_sim.models.ur10 import angles_from_axis
         p = np.asarray(r.pose_probs, float)
         p = p / p.sum()
         for _ in range(80):
@@ -1038,7 +1039,7 @@ class ScrewcellAdapter:
 
     # -- one state ----------------------------------------------------------------------------------
     def views(self, rng: np.random.Generator) -> list[RawView]:
-        from uibvs_sim.screwcell import rotation_z_to
+        from uibvs_sim.worlds.screwcell import rotation_z_to
         r = self.recipe
         scene = self.world.scene
         scene.light = self._light(rng)
@@ -1157,7 +1158,7 @@ class KeypointDataset:
         path = Path(path)
         if not path.is_file():
             raise FileNotFoundError(f"data set {str(path)!r} not found (make one with "
-                                    "`python -m uibvs_learned.data --n N --out FILE`)")
+                                    "`python -m uibvs_learned.training.data --n N --out FILE`)")
         try:
             with np.load(path, allow_pickle=False) as z:
                 return cls(z["images"], z["keypoints"].astype(np.float64), z["visible"].astype(bool),
@@ -1258,10 +1259,10 @@ def _scene_digest(scene: str) -> str | None:
     """First 16 hex digits of the SHA-256 of the scene file the adapter renders (None if unknown)."""
     import hashlib
     if scene == "dissector":
-        from uibvs_sim.dissector import DEFAULT_SCENE
+        from uibvs_sim.worlds.dissector import DEFAULT_SCENE
         return hashlib.sha256(Path(DEFAULT_SCENE).read_bytes()).hexdigest()[:16]
     if scene == "screwcell":
-        from uibvs_sim.screwcell import DEFAULT_SCENE as SCREWCELL_SCENE
+        from uibvs_sim.worlds.screws import DEFAULT_SCENE as SCREWCELL_SCENE
         return hashlib.sha256(Path(SCREWCELL_SCENE).read_bytes()).hexdigest()[:16]
     return None
 

@@ -12,7 +12,7 @@ from uibvs_bt.servo import (BroydenEstimator, ControllerConfig, ServoLoop, make_
                             orientation_features, point_features)
 
 from .driver import run_servo
-from .setups import stage_setup
+from uibvs_sim.worlds.projective import stage_setup
 
 DT = 1 / 30                     # one camera frame
 STAGE_SPEED = 8000.0            # counts/s = 4 mm/s, the fastest speed of the paper's Table I

@@ -1,0 +1,21 @@
+"""Studies on the simulation: EXP-1 (dissector self-calibration, `exp1`), EXP-2 (UR10
+screwdriving, `exp2`), render timing (`render_timing`), and the servo driver and recipes the tests
+and benchmarks measure the servo core with. Run a study as ``uibvs study NAME ...`` or
+``python -m uibvs_experiments.NAME ...``.
+
+Studies may import any layer of the project; nothing in the core, the simulation or the plugins
+imports them.
+"""
+
+from pathlib import Path as _Path
+
+REPO_ROOT = _Path(__file__).resolve().parents[1]
+
+
+def repo_relative(path) -> str:
+    """`path` relative to the repository when it is inside it, so experiment results name their
+    task and rig files in a way that stays valid in another clone."""
+    try:
+        return str(_Path(path).resolve().relative_to(REPO_ROOT))
+    except ValueError:
+        return str(path)
