@@ -153,3 +153,28 @@ def test_cli_plugins_lists_everything_with_parameters(capsys):
     assert "projective_stage" in names["robots"] and "projected_point" in names["detectors"]
     servo = next(p for p in data["leaves"] if p["name"] == "point_servo")
     assert servo["description"] and any(r["name"] == "tolerance_px" for r in servo["parameters"])
+
+
+def test_studies_are_registered_and_run_by_name_with_their_arguments(capsys, monkeypatch):
+    reg = Registry.discover()
+    assert {"exp1", "exp2", "render_timing"} <= set(reg.names("studies"))
+    assert cli.main(["study", "--list"]) == 0
+    listing = capsys.readouterr().out
+    assert all(name in listing for name in ("exp1", "exp2", "render_timing"))
+    assert cli.main(["study", "exp9"]) == 2
+    assert "unknown study plugin 'exp9'" in capsys.readouterr().err
+    calls = []
+    fake = Registry()
+    fake.add("studies", "echo", lambda argv: calls.append(argv) or 0)
+    monkeypatch.setattr(cli, "default_registry", lambda: fake)
+    assert cli.main(["study", "echo", "--runs", "2", "--set", "rig.robot.params.seed=3", "x"]) == 0
+    assert calls == [["--runs", "2", "--set", "rig.robot.params.seed=3", "x"]]
+
+
+def test_set_overrides_split_into_task_and_rig_values():
+    from uibvs_bt.rig import parse_overrides
+    from uibvs_bt.tree.source import InvalidFile
+    assert parse_overrides(["speed=2", "rig.robot.params.image_size=[640, 480]", "name="]) == (
+        {"speed": 2, "name": ""}, {"robot.params.image_size": [640, 480]})
+    with pytest.raises(InvalidFile, match="expected KEY=VALUE"):
+        parse_overrides(["speed"])
