@@ -151,3 +151,15 @@ def test_no_import_cycles():
         if v not in index:
             visit(v)
     assert [c for c in cycles if c not in KNOWN_CORE_CYCLES] == []
+
+
+def test_sim_learned_and_experiments_import_no_private_names():
+    """What another module needs is public in its owner (no `from m import _name`)."""
+    offenders = []
+    for folder in ("sim", "learned", "experiments"):
+        for path in (ROOT / folder).rglob("*.py"):
+            for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
+                if isinstance(node, ast.ImportFrom):
+                    offenders += [f"{path.relative_to(ROOT)}: {a.name}" for a in node.names
+                                  if a.name.startswith("_") and not a.name.startswith("__")]
+    assert not offenders

@@ -131,7 +131,7 @@ def test_short_training_run_lowers_the_loss(fresh):
 
 def _short_training(fresh, cfg):
     from uibvs_learned.model import KeypointModel, ModelConfig, NetConfig
-    from uibvs_learned.training.train import Batches, _stage_loss, train_stage
+    from uibvs_learned.training.train import Batches, stage_loss, train_stage
 
     torch.manual_seed(0)
     model = KeypointModel(ModelConfig(cfg.keypoints, NetConfig((8, 8, 16, 16), 4), NetConfig((8, 8, 16, 16), 2)))
@@ -144,7 +144,7 @@ def _short_training(fresh, cfg):
         with torch.no_grad():
             out = model.coarse_forward(x) if stage == "coarse" else model.fine_forward(x)
             stride = model.coarse_stride_px if stage == "coarse" else 2
-            return float(_stage_loss(*out, tgt, vis, score, stride, cfg)[0])
+            return float(stage_loss(*out, tgt, vis, score, stride, cfg)[0])
 
     for stage, steps in (("coarse", cfg.coarse_steps), ("fine", cfg.fine_steps)):
         before = loss(stage)

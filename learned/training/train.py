@@ -173,7 +173,7 @@ def _gaussian_ce(logp: torch.Tensor, target_px: torch.Tensor, stride: int, sigma
     return (ce * m).sum() / m.sum().clamp_min(1.0)
 
 
-def _stage_loss(pts, pres, logp, target, visible, score_mask, stride: int, cfg: TrainConfig):
+def stage_loss(pts, pres, logp, target, visible, score_mask, stride: int, cfg: TrainConfig):
     """Total loss and its parts. target (N, K, 2) px; visible: point losses; score_mask: presence."""
     vis = visible & torch.isfinite(target).all(-1)
     tgt = torch.nan_to_num(target)
@@ -433,7 +433,7 @@ def train_stage(model: KeypointModel, stage: str, batches: Batches, steps: int, 
         else:
             x, tgt, vis, score = batches.fine(cfg.fine_batch)
             pts, pres, logp = model.fine_forward(x)
-        loss, parts = _stage_loss(pts, pres, logp, tgt, vis, score, stride, cfg)
+        loss, parts = stage_loss(pts, pres, logp, tgt, vis, score, stride, cfg)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(net.parameters(), 5.0)
