@@ -39,7 +39,7 @@ from uibvs_bt.interfaces import Frame  # noqa: E402
 from uibvs_plugins.detectors.blade_centre import BladeCentre  # noqa: E402
 from uibvs_plugins.detectors.cone_vertex import ConeVertex  # noqa: E402
 from uibvs_plugins.detectors.taper_tip import TaperTip  # noqa: E402
-from uibvs_sim.dissector import dissector_world  # noqa: E402
+from uibvs_sim.worlds.dissector import dissector_world  # noqa: E402
 
 DETECTORS = {
     "cone": (lambda: ConeVertex({}), "cone_vertex", ("overhead", "side"), ("cone", "blade", "tray")),

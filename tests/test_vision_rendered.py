@@ -16,7 +16,7 @@ from uibvs_bt.interfaces import Frame
 from uibvs_plugins.detectors.blade_centre import BladeCentre
 from uibvs_plugins.detectors.cone_vertex import ConeVertex
 from uibvs_plugins.detectors.taper_tip import TaperTip
-from uibvs_sim.dissector import dissector_world
+from uibvs_sim.worlds.dissector import dissector_world
 
 SIZE = (320, 240)
 # (goal, tip offset from the goal in mm): up to ~1 mm around/above the goals, where the servo ends

@@ -1,6 +1,6 @@
 # Rendered mosquito-dissector scene (EXP-1): geometry and appearance as data.
 # Units: millimetres, world z up, angles in degrees; colours RGB 0..255.
-# Loaded by uibvs_sim.dissector.load_scene; another layout is another file (or a dict).
+# Loaded by uibvs_sim.worlds.dissector.load_scene; another layout is another file (or a dict).
 units: mm
 description: >
   Micro-forceps on a 3-DoF Cartesian stage over a beige tray, with a yellow homing cone (rounded

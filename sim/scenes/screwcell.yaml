@@ -1,6 +1,6 @@
 # Rendered UR10 screwdriving cell (EXP-2): geometry, appearance and the screw model as data.
 # Units: millimetres, world = UR10 base frame (z up), angles in degrees; colours RGB 0..255.
-# Loaded by uibvs_sim.screwcell.load_scene; another layout is another file (or a dict).
+# Loaded by uibvs_sim.worlds.screws.load_scene; another layout is another file (or a dict).
 units: mm
 description: >
   UR10 holding a screwdriver (grey shaft, blue marker band, pointed tip) over a plywood platform

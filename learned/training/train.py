@@ -1,13 +1,13 @@
 """Train the coarse-to-fine keypoint model on a rendered data set, evaluate it on held-out
 renders, and write the weights with a model card.
 
-    python -m uibvs_learned.data  --n 6000 --out runs/learned/train.npz --seed 0 --workers 2
-    python -m uibvs_learned.data  --n 600 --out runs/learned/test.npz --seed 1000
-    python -m uibvs_learned.data  --n 300 --out runs/learned/test_nominal.npz --seed 2000 --recipe nominal
-    python -m uibvs_learned.train --data runs/learned/train.npz \\
+    python -m uibvs_learned.training.data  --n 6000 --out runs/learned/train.npz --seed 0 --workers 2
+    python -m uibvs_learned.training.data  --n 600 --out runs/learned/test.npz --seed 1000
+    python -m uibvs_learned.training.data  --n 300 --out runs/learned/test_nominal.npz --seed 2000 --recipe nominal
+    python -m uibvs_learned.training.train --data runs/learned/train.npz \\
         --test runs/learned/test.npz --test runs/learned/test_nominal.npz \\
         --out learned/weights/dissector_keypoints.pt --keypoints forceps_tip,blade_centre
-    python -m uibvs_learned.train --evaluate learned/weights/dissector_keypoints.pt --test runs/learned/test.npz
+    python -m uibvs_learned.training.train --evaluate learned/weights/dissector_keypoints.pt --test runs/learned/test.npz
 
 Stages run one after the other (coarse, then fine), each a fixed number of steps (so a run
 repeats for a seed), AdamW with a short warm-up and cosine decay. A checkpoint is written every
@@ -30,8 +30,8 @@ between (see `uibvs_learned.model`). Held-out windows are centred on each screw 
 plus a random offset over the whole trained reach; the `axes` of the data set (screw_axis:
 screw_shank -> screw_head) are scored as image-angle errors in degrees.
 
-    python -m uibvs_learned.data --scene screwcell --size 640x480 --n 4800 --out runs/learned_screwcell640/train.npz
-    python -m uibvs_learned.train --data runs/learned_screwcell640/train.npz --test ... \\
+    python -m uibvs_learned.training.data --scene screwcell --size 640x480 --n 4800 --out runs/learned_screwcell640/train.npz
+    python -m uibvs_learned.training.train --data runs/learned_screwcell640/train.npz --test ... \\
         --keypoints tool_tip,screw_head,screw_shank --out learned/weights/screwcell_keypoints.pt
 
 Work size. A model works at the image size of its training data (`ModelConfig.work_size`; a set
@@ -63,9 +63,9 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from . import resolve_weights
+from .. import resolve_weights
 from .data import KeypointDataset
-from .model import (CROP_JITTER_PX, CROP_SIZE, WORK_SIZE, KeypointModel, ModelConfig, coarse_downsample_for,
+from ..model import (CROP_JITTER_PX, CROP_SIZE, WORK_SIZE, KeypointModel, ModelConfig, coarse_downsample_for,
                     count_parameters, crop_origins, cut_crops, downsample, load_weights, save_weights)
 
 
@@ -173,7 +173,7 @@ def _gaussian_ce(logp: torch.Tensor, target_px: torch.Tensor, stride: int, sigma
     return (ce * m).sum() / m.sum().clamp_min(1.0)
 
 
-def _stage_loss(pts, pres, logp, target, visible, score_mask, stride: int, cfg: TrainConfig):
+def stage_loss(pts, pres, logp, target, visible, score_mask, stride: int, cfg: TrainConfig):
     """Total loss and its parts. target (N, K, 2) px; visible: point losses; score_mask: presence."""
     vis = visible & torch.isfinite(target).all(-1)
     tgt = torch.nan_to_num(target)
@@ -433,7 +433,7 @@ def train_stage(model: KeypointModel, stage: str, batches: Batches, steps: int, 
         else:
             x, tgt, vis, score = batches.fine(cfg.fine_batch)
             pts, pres, logp = model.fine_forward(x)
-        loss, parts = _stage_loss(pts, pres, logp, tgt, vis, score, stride, cfg)
+        loss, parts = stage_loss(pts, pres, logp, tgt, vis, score, stride, cfg)
         opt.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(net.parameters(), 5.0)
@@ -727,7 +727,7 @@ def model_card(model: KeypointModel, cfg: TrainConfig, report: dict, data_meta: 
     win = list(model.config.windowed)
     scene = data_meta.get("scene")
     size = data_meta.get("image_size") or list(WORK_SIZE)
-    regen = (f"python -m uibvs_learned.data{'' if scene in (None, 'dissector') else f' --scene {scene}'} "
+    regen = (f"python -m uibvs_learned.training.data{'' if scene in (None, 'dissector') else f' --scene {scene}'} "
              f"{'' if tuple(size) == tuple(WORK_SIZE) else f'--size {size[0]}x{size[1]} '}"
              f"--n {data_meta.get('n')} --seed {data_meta.get('seed')} --recipe {data_meta.get('recipe_name')} --out FILE")
     card = {
@@ -809,7 +809,7 @@ def card_markdown(card: dict) -> str:
              f"## Held-out accuracy (px, at {_eval_sizes(card)})", "",
              f"Target (issue #6): median ≤ {card['targets']['median_px']} px and 95th percentile ≤ "
              f"{card['targets']['p95_px']} px over visible keypoints that are found. Visible = in the image, "
-             "not occluded, and the parts defining it in view (see uibvs_learned.data). \"found\" = "
+             "not occluded, and the parts defining it in view (see uibvs_learned.training.data). \"found\" = "
              "confidence ≥ threshold; \"all visible\" ignores the confidence."
              + ("" if _eval_sizes(card) == "320x240" else " The target was set at 320x240: in the pixels of larger "
                 "frames it is stricter (twice at 640x480)."), "",
@@ -899,7 +899,7 @@ def write_card(card: dict, weights: Path) -> tuple[Path, Path]:
     import yaml
     y = weights.with_suffix(".yaml")
     m = weights.with_suffix(".md")
-    y.write_text("# Model card (generated by python -m uibvs_learned.train)\n"
+    y.write_text("# Model card (generated by python -m uibvs_learned.training.train)\n"
                  + yaml.safe_dump(card, sort_keys=False, width=110))
     m.write_text(card_markdown(card))
     return y, m
@@ -908,7 +908,7 @@ def write_card(card: dict, weights: Path) -> tuple[Path, Path]:
 # -- CLI ------------------------------------------------------------------------------------------------
 def main(argv: Sequence[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="Train / evaluate the coarse-to-fine keypoint model.")
-    ap.add_argument("--data", help="training data set (.npz from python -m uibvs_learned.data)")
+    ap.add_argument("--data", help="training data set (.npz from python -m uibvs_learned.training.data)")
     ap.add_argument("--test", action="append", default=[], help="held-out data set(s) (.npz); repeatable")
     ap.add_argument("--out", help="weight file to write (.pt); the card goes next to it (.yaml, .md)")
     ap.add_argument("--evaluate", metavar="WEIGHTS", help="only evaluate this weight file on --test")
