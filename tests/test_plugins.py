@@ -102,7 +102,7 @@ def test_third_party_plugins_are_discovered_and_used_by_a_tree(third_party, tmp_
     rig_spec = load_rig(rig, reg)
     assert rig_spec.detectors["cone_vertex"].plugin == "shifted_point"
     result = run_task(load_task(task, reg, rig_spec.roles()), rig_spec, reg, out=tmp_path / "runs",
-                      progress=None)
+                      progress=None, seed=0)
     assert result.status == "succeeded", result.reason
     assert "home" in result.stored
 

@@ -96,11 +96,12 @@ def test_same_task_runs_on_another_rig_configuration(tmp_path):
 
 
 def test_cli_run_exit_codes(tmp_path, capsys):
-    assert cli.main(["run", str(TASKS / "calibrate_points.yaml"), "--out", str(tmp_path), "--quiet"]) == 0
+    assert cli.main(["run", str(TASKS / "calibrate_points.yaml"), "--out", str(tmp_path), "--quiet",
+                     "--seed", "0"]) == 0
     out = capsys.readouterr().out
     assert "succeeded" in out and "stored - truth[home]" in out
     assert cli.main(["run", str(TASKS / "calibrate_points.yaml"), "--out", str(tmp_path), "--quiet",
-                     "--max-ticks", "30"]) == 1
+                     "--seed", "0", "--max-ticks", "30"]) == 1
     assert cli.main(["run", str(TASKS / "calibrate_points.yaml"), "--out", str(tmp_path), "--quiet",
                      "--set", "tolerance_pxx=1"]) == 2
     assert "did you mean 'tolerance_px'" in capsys.readouterr().err
@@ -210,7 +211,7 @@ tree:
             robot._spied = True
             robot.stop = lambda: (stops.append(tick), real())[1]
     result = run_task(load_task(task, reg, rig_spec.roles()), rig_spec, reg, out=tmp_path,
-                      progress=None, on_tick=spy)
+                      progress=None, on_tick=spy, seed=0)
     assert result.status == "failed"
     events = [json.loads(x) for x in (result.run_dir / "events.jsonl").read_text().splitlines()]
     assert any(e["node"] == "timeout" and e["status"] == "FAILURE" for e in events)

@@ -60,3 +60,17 @@ def test_a_bad_seed_is_refused_up_front(capsys, bad):
         main(["run", str(TASK), "--seed", bad])
     assert exc.value.code == 2
     assert "--seed: expected a whole number >= 0" in capsys.readouterr().err
+
+
+@pytest.mark.real_seed_draw
+def test_drawn_seeds_are_fresh_each_run_and_short_enough_to_type():
+    from uibvs_bt import runner
+    seeds = [runner.draw_seed() for _ in range(20)]
+    assert all(0 <= s < runner.SEED_RANGE for s in seeds)
+    assert len(set(seeds)) > 1      # all 20 alike would have probability 1e-114
+
+
+def test_in_the_suite_an_unseeded_run_draws_the_fixed_test_seed(capsys, tmp_path):
+    from conftest import DRAWN_IN_TESTS
+    _, run_dir, _ = run_cli(capsys, "--out", str(tmp_path))
+    assert read(run_dir, "meta.yaml")["seed"] == DRAWN_IN_TESTS     # tests/conftest.py: no flaky tests
