@@ -103,17 +103,59 @@ def _jitter(args) -> int:
     return 0
 
 
+def _screwcell_pairs(world, frames: int, near: dict):
+    """Frame pairs with the screwdriver on each screw's axis 0.3-30 mm above the head, and the truth."""
+    from uibvs_sim.models.ur10 import angles_from_axis
+
+    arm, screws = world.arm, world.screw_states
+    distances = np.geomspace(0.3, 30.0, max(1, int(np.ceil(frames / len(screws)))))
+    pairs, truths = [], []
+    for d in distances:
+        for s in screws.values():
+            target = np.concatenate([s.head_mm + d * s.axis, angles_from_axis(-s.axis)])
+            arm.teleport(arm.inverse_kinematics(target, arm.joint_positions()))
+            pairs.append([Frame(c, len(pairs), 0.0, world.render(c)) for c in ("overhead", "side")])
+            truths.append({c: world.project(c) for c in ("overhead", "side")})
+    return pairs[:frames], truths[:frames]
+
+
+def _point_errors(pairs, truths, det_of, key_of) -> np.ndarray:
+    """|detected − truth| px over every frame where the point is found and in view."""
+    err = []
+    for pair, truth in zip(pairs, truths):
+        for name, det in det_of.items():
+            for f, d in zip(pair, det.detect_batch(pair) if hasattr(det, "detect_batch")
+                            else [det.detect(f) for f in pair]):
+                t = truth[f.camera][key_of(name)]
+                if d.found and np.all(np.isfinite(t)):
+                    err.append(float(np.linalg.norm(d.points[0] - t)))
+    return np.array(err) if err else np.array([np.nan])
+
+
+def _axis_errors(pairs, truths, det_of) -> np.ndarray:
+    """|detected − true| image angle of each screw axis, degrees."""
+    err = []
+    for pair, truth in zip(pairs, truths):
+        for name, det in det_of.items():
+            for f, d in zip(pair, [det.detect(f) for f in pair]):
+                t = truth[f.camera]
+                du, dv = t[f"{name}_head"] - t[f"{name}_shank"]
+                if d.found and np.isfinite(du):
+                    e = np.degrees(d.angle - np.arctan2(dv, du))
+                    err.append(abs((e + 180.0) % 360.0 - 180.0))
+    return np.array(err) if err else np.array([np.nan])
+
+
 def _screwcell(args) -> int:
     import torch
     from uibvs_learned.plugin import LearnedAxis, LearnedKeypoint
     from uibvs_plugins.detectors.screw import ScrewAxis, ScrewHead
     from uibvs_plugins.detectors.screwdriver import ScrewdriverTip, ShaftAxis
     from uibvs_sim.worlds.screwcell import screw_image_positions, screwcell_world
-    from uibvs_sim.models.ur10 import angles_from_axis
 
     world = screwcell_world(image_size=(640, 480), camera_angle_deg=args.angle)
     near = screw_image_positions(camera_angle_deg=args.angle)
-    arm, screws = world.arm, world.screw_states
+    screws = world.screw_states
     lp = {"threads": args.threads or 1, "views": args.views}
     tip = {"learned": LearnedKeypoint({**lp, "weights": "screwcell_keypoints", "keypoint": "tool_tip"}),
            "OpenCV": ScrewdriverTip({})}
@@ -123,15 +165,7 @@ def _screwcell(args) -> int:
     axes = {"learned": {n: LearnedAxis({**lp, "near": near[n]}) for n in screws},
             "OpenCV": {n: ScrewAxis({"near": near[n]}) for n in screws}}
     shaft = ShaftAxis({})
-    distances = np.geomspace(0.3, 30.0, max(1, int(np.ceil(args.frames / len(screws)))))
-    pairs, truths = [], []
-    for d in distances:
-        for s in screws.values():
-            target = np.concatenate([s.head_mm + d * s.axis, angles_from_axis(-s.axis)])
-            arm.teleport(arm.inverse_kinematics(target, arm.joint_positions()))
-            pairs.append([Frame(c, len(pairs), 0.0, world.render(c)) for c in ("overhead", "side")])
-            truths.append({c: world.project(c) for c in ("overhead", "side")})
-    pairs, truths = pairs[:args.frames], truths[:args.frames]
+    pairs, truths = _screwcell_pairs(world, args.frames, near)
     caches = [tip["learned"]._shared.results, tip["learned"]._shared.windows]
 
     def fresh(fn):
@@ -140,29 +174,6 @@ def _screwcell(args) -> int:
                 c.clear()
             return fn()
         return call
-
-    def point_errors(det_of, key_of):
-        err = []
-        for pair, truth in zip(pairs, truths):
-            for name, det in det_of.items():
-                for f, d in zip(pair, det.detect_batch(pair) if hasattr(det, "detect_batch")
-                                else [det.detect(f) for f in pair]):
-                    t = truth[f.camera][key_of(name)]
-                    if d.found and np.all(np.isfinite(t)):
-                        err.append(float(np.linalg.norm(d.points[0] - t)))
-        return np.array(err) if err else np.array([np.nan])
-
-    def axis_errors(det_of):
-        err = []
-        for pair, truth in zip(pairs, truths):
-            for name, det in det_of.items():
-                for f, d in zip(pair, [det.detect(f) for f in pair]):
-                    t = truth[f.camera]
-                    du, dv = t[f"{name}_head"] - t[f"{name}_shank"]
-                    if d.found and np.isfinite(du):
-                        e = np.degrees(d.angle - np.arctan2(dv, du))
-                        err.append(abs((e + 180.0) % 360.0 - 180.0))
-        return np.array(err) if err else np.array([np.nan])
 
     def all_roles(kind):
         def call(pair):
@@ -181,9 +192,9 @@ def _screwcell(args) -> int:
     for kind in ("learned", "OpenCV"):
         t_tip = _mean_time([fresh(lambda p=p: [tip[kind].detect(f) for f in p]) for p in pairs])
         t_all = _mean_time([fresh(lambda p=p: all_roles(kind)(p)) for p in pairs])
-        e_tip = point_errors({"tool": tip[kind]}, lambda n: "tool_tip")
-        e_head = point_errors(heads[kind], lambda n: f"{n}_head")
-        e_axis = axis_errors(axes[kind])
+        e_tip = _point_errors(pairs, truths, {"tool": tip[kind]}, lambda n: "tool_tip")
+        e_head = _point_errors(pairs, truths, heads[kind], lambda n: f"{n}_head")
+        e_axis = _axis_errors(pairs, truths, axes[kind])
         rows.append((kind, t_tip, t_all, e_tip, e_head, e_axis))
     print(f"{len(pairs)} frame pairs (screw cell, 640x480, cameras {args.angle:g} deg apart, tool on the screw "
           f"axes 0.3-30 mm above the heads), torch {torch.__version__}, {args.threads or 1} thread(s), "

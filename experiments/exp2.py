@@ -250,72 +250,85 @@ def table_markdown(runs: list[ScrewdrivingRun], angles, forms) -> str:
     """Table II (per form): error mean/std per angle over every aligned screw; then per screw,
     screws driven, failures and the forms side by side."""
     lines = []
-    head = "| | " + " | ".join(f"{a:g}° mean | {a:g}° std" for a in angles) + " |"
-    rule = "|---|" + "---|---|" * len(angles)
     for form in forms:
-        lines += [f"**Form `{form}`**: errors at the aligned pose, before driving (all aligned screws of all runs)",
-                  "", head, rule]
-        for label, attr in (("position (mm)", "position_mm"), ("angle (deg)", "angle_deg")):
-            cells = []
-            for a in angles:
-                vals = [getattr(s, attr) for r in _sel(runs, a, form) for s in r.screws.values() if s.aligned]
-                cells += list(_stats(vals))
-            lines.append(f"| {label} | " + " | ".join(cells) + " |")
+        lines += _form_errors(runs, angles, form) + _form_per_screw(runs, angles, form)
+        per_run = [f"{a:g}°: " + ", ".join(f"{r.driven}/3" for r in _sel(runs, a, form)) for a in angles]
+        lines += [f"Screws driven per run (`{form}`): " + "; ".join(per_run), ""]
+    lines += _failures(runs) + _forms_side_by_side(runs, angles, forms) + ["", _timing(runs)]
+    return "\n".join(lines) + "\n"
+
+
+def _form_errors(runs, angles, form) -> list[str]:
+    """Error mean/std per angle over every aligned screw, and screws driven / runs ok."""
+    lines = [f"**Form `{form}`**: errors at the aligned pose, before driving (all aligned screws of all runs)",
+             "", "| | " + " | ".join(f"{a:g}° mean | {a:g}° std" for a in angles) + " |",
+             "|---|" + "---|---|" * len(angles)]
+    for label, attr in (("position (mm)", "position_mm"), ("angle (deg)", "angle_deg")):
         cells = []
         for a in angles:
-            rs = _sel(runs, a, form)
-            cells += [f"{sum(r.driven for r in rs)}/{3 * len(rs)} driven",
-                      f"{sum(r.status == 'succeeded' for r in rs)}/{len(rs)} runs ok"]
-        lines += ["| screws | " + " | ".join(cells) + " |", ""]
+            vals = [getattr(s, attr) for r in _sel(runs, a, form) for s in r.screws.values() if s.aligned]
+            cells += list(_stats(vals))
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    cells = []
+    for a in angles:
+        rs = _sel(runs, a, form)
+        cells += [f"{sum(r.driven for r in rs)}/{3 * len(rs)} driven",
+                  f"{sum(r.status == 'succeeded' for r in rs)}/{len(rs)} runs ok"]
+    return lines + ["| screws | " + " | ".join(cells) + " |", ""]
 
-        lines += [f"Per screw (`{form}`): position mm / angle deg, mean ± std; screws driven", "",
-                  "| screw | " + " | ".join(f"{a:g}°" for a in angles) + " |", "|---|" + "---|" * len(angles)]
-        for screw in SCREWS:
-            cells = []
-            for a in angles:
-                ss = [r.screws[screw] for r in _sel(runs, a, form) if screw in r.screws]
-                ok = [s for s in ss if s.aligned]
-                if not ok:
-                    cells.append(f"– ({sum(s.driven for s in ss)}/{len(ss)})")
-                    continue
-                p = np.array([s.position_mm for s in ok])
-                g = np.array([s.angle_deg for s in ok])
-                cells.append(f"{p.mean():.3f} ± {p.std():.3f} / {g.mean():.3f} ± {g.std():.3f} "
-                             f"({sum(s.driven for s in ss)}/{len(ss)})")
-            lines.append(f"| {screw} | " + " | ".join(cells) + " |")
-        lines.append("")
 
-        per_run = []
+def _form_per_screw(runs, angles, form) -> list[str]:
+    """Per screw and angle: position / angle mean ± std over aligned runs, and screws driven."""
+    lines = [f"Per screw (`{form}`): position mm / angle deg, mean ± std; screws driven", "",
+             "| screw | " + " | ".join(f"{a:g}°" for a in angles) + " |", "|---|" + "---|" * len(angles)]
+    for screw in SCREWS:
+        cells = []
         for a in angles:
-            counts = [r.driven for r in _sel(runs, a, form)]
-            per_run.append(f"{a:g}°: " + ", ".join(f"{c}/3" for c in counts))
-        lines += [f"Screws driven per run (`{form}`): " + "; ".join(per_run), ""]
+            ss = [r.screws[screw] for r in _sel(runs, a, form) if screw in r.screws]
+            ok = [s for s in ss if s.aligned]
+            if not ok:
+                cells.append(f"– ({sum(s.driven for s in ss)}/{len(ss)})")
+                continue
+            p = np.array([s.position_mm for s in ok])
+            g = np.array([s.angle_deg for s in ok])
+            cells.append(f"{p.mean():.3f} ± {p.std():.3f} / {g.mean():.3f} ± {g.std():.3f} "
+                         f"({sum(s.driven for s in ss)}/{len(ss)})")
+        lines.append(f"| {screw} | " + " | ".join(cells) + " |")
+    return lines + [""]
 
+
+def _failures(runs) -> list[str]:
     failed = [r for r in runs if r.status != "succeeded"]
-    lines += ["Failures:" if failed else "Failures: none", ""]
+    lines = ["Failures:" if failed else "Failures: none", ""]
     if failed:
         lines += ["| angle | form | seed | screws driven | reason |", "|---|---|---|---|---|"]
         for r in failed:
             reason = r.reason.replace("|", "/").replace("\n", " ")
             lines.append(f"| {r.angle_deg:g}° | {r.form} | {r.seed} | {r.driven}/3 | {reason} |")
         lines.append("")
+    return lines
 
-    lines += ["Orientation feature: signed vs the paper's energy (mean over aligned screws; ticks include "
-              "the Jacobian probe; far = first alignment, near = with the tip on the head; stand-off = where the "
-              "tip backed off to, its distance from the screw axis; approach = farthest the tip left the axis on the "
-              "way from the stand-off to the head, overall / within 5 mm of the head)", "",
-              "| angle | form | runs ok | position mm | angle deg | angle after far pass deg | ticks align far "
-              "| ticks align near | stand-off off axis mm | approach off axis mm | ticks per run |",
-              "|---|---|---|---|---|---|---|---|---|---|---|"]
+
+def _mean_cell(vals, fmt="{:.4f}") -> str:
+    v = np.asarray([x for x in vals if np.isfinite(x)], dtype=float)
+    return fmt.format(v.mean()) if v.size else "–"
+
+
+def _forms_side_by_side(runs, angles, forms) -> list[str]:
+    """The signed and energy orientation features compared per angle."""
+    lines = ["Orientation feature: signed vs the paper's energy (mean over aligned screws; ticks include "
+             "the Jacobian probe; far = first alignment, near = with the tip on the head; stand-off = where the "
+             "tip backed off to, its distance from the screw axis; approach = farthest the tip left the axis on the "
+             "way from the stand-off to the head, overall / within 5 mm of the head)", "",
+             "| angle | form | runs ok | position mm | angle deg | angle after far pass deg | ticks align far "
+             "| ticks align near | stand-off off axis mm | approach off axis mm | ticks per run |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    mean = _mean_cell
     for a in angles:
         for form in forms:
             rs = _sel(runs, a, form)
             ss = [s for r in rs for s in r.screws.values()]
             ok = [s for s in ss if s.aligned]
-
-            def mean(vals, fmt="{:.4f}"):
-                v = np.asarray([x for x in vals if np.isfinite(x)], dtype=float)
-                return fmt.format(v.mean()) if v.size else "–"
             lines.append(f"| {a:g}° | {form} | {sum(r.status == 'succeeded' for r in rs)}/{len(rs)} "
                          f"| {mean([s.position_mm for s in ok])} | {mean([s.angle_deg for s in ok])} "
                          f"| {mean([s.far_angle_deg for s in ss])} "
@@ -325,12 +338,15 @@ def table_markdown(runs: list[ScrewdrivingRun], angles, forms) -> str:
                          f"| {mean([s.approach_off_axis_mm for s in ss], '{:.2f}')} / "
                          f"{mean([s.approach_last5_off_axis_mm for s in ss], '{:.2f}')} "
                          f"| {mean([r.ticks for r in rs], '{:.0f}')} |")
+    return lines
+
+
+def _timing(runs) -> str:
     walls, cpus = [r.wall_s for r in runs], [r.cpu_s for r in runs]
     sizes = sorted({tuple(r.image_size) for r in runs if r.image_size})
-    lines += ["", f"{len(runs)} runs" + (" at " + ", ".join(f"{w}×{h}" for w, h in sizes) if sizes else "")
-              + f"; per run: wall time {np.mean(walls):.1f} s mean ({np.min(walls):.1f}–{np.max(walls):.1f} s), "
-              f"CPU time {np.mean(cpus):.1f} s mean ({np.min(cpus):.1f}–{np.max(cpus):.1f} s)."]
-    return "\n".join(lines) + "\n"
+    return (f"{len(runs)} runs" + (" at " + ", ".join(f"{w}×{h}" for w, h in sizes) if sizes else "")
+            + f"; per run: wall time {np.mean(walls):.1f} s mean ({np.min(walls):.1f}–{np.max(walls):.1f} s), "
+            f"CPU time {np.mean(cpus):.1f} s mean ({np.min(cpus):.1f}–{np.max(cpus):.1f} s).")
 
 
 # -- plots --------------------------------------------------------------------------------------------
