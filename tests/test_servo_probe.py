@@ -55,8 +55,34 @@ def test_stepper_reports_an_axis_that_barely_changed_the_features():
     stepper = ProbeStepper([0.0], steps=1.0, min_feature_change=1.0, settle_ticks=0)
     while (target := stepper.next_target()) is not None:
         stepper.record(target, seen([0.01 * target[0]]))
-    with pytest.raises(ProbeError, match="axis 0"):
+    with pytest.raises(ProbeError, match=r"axis 0 .*\(with the step grown 8x to 8\)"):
         stepper.jacobian()
+
+
+def test_a_probe_step_too_small_for_the_view_is_doubled_until_the_features_change_enough():
+    """Axis 1 moves the features 0.3 per unit: a 1-unit step changes them by 0.6 < 2, so that
+    axis alone is probed again at 2 and 4 units; J is exact and axis 0 keeps its step."""
+    A = np.array([[3.0, 0.0], [0.0, 0.3]])
+    stepper = ProbeStepper([10.0, 10.0], steps=1.0, min_feature_change=2.0, settle_ticks=0)
+    poses = []
+    while (target := stepper.next_target()) is not None:
+        poses.append(target - 10.0)
+        stepper.record(target, seen(A @ target))
+    assert [p.tolist() for p in poses] == [[1, 0], [-1, 0], [0, 1], [0, -1], [0, 2], [0, -2], [0, 4], [0, -4]]
+    assert stepper.steps.tolist() == [1.0, 4.0] and stepper.probe.regrown == [1, 1]
+    assert np.allclose(stepper.jacobian(), A)
+
+
+def test_a_probe_does_not_grow_past_its_limit_or_when_the_robot_did_not_move():
+    stepper = ProbeStepper([0.0], steps=1.0, min_feature_change=1.0, settle_ticks=0, max_growth=1)
+    while (target := stepper.next_target()) is not None:
+        stepper.record(target, seen([0.01 * target[0]]))
+    assert stepper.steps.tolist() == [1.0]
+    stuck = ProbeStepper([0.0], steps=1.0, min_feature_change=1.0, settle_ticks=0)
+    while stuck.next_target() is not None:
+        stuck.record([0.0], seen([0.0]))              # at a limit: the robot never moved
+    with pytest.raises(ProbeError, match="robot moved only 0"):
+        stuck.jacobian()
 
 
 def test_fit_line_finds_the_zero_crossing_and_its_residual():

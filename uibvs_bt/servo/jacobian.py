@@ -26,9 +26,14 @@ class CentralDifferenceProbe:
     A probe pose where the features are not seen (the tool hidden behind or inside an object
     next to the goal) is recorded with `record_unseen()`; given the features `f0` at r0, that
     axis then falls back to the one-sided difference from r0 to the pose that was seen.
+
+    An axis whose two poses changed the features by less than `min_feature_change` is probed
+    again with its step doubled, up to `max_growth` times the step it was given (1: never), so a
+    step chosen too small for the camera's view costs a few moves, not the servo. `steps` holds
+    the steps actually used.
     """
 
-    def __init__(self, r0, steps, min_feature_change: float = 1.0, f0=None):
+    def __init__(self, r0, steps, min_feature_change: float = 1.0, f0=None, max_growth: float = 8.0):
         self.r0 = as_vector("r0", r0)
         m = self.r0.shape[0]
         steps_arr = np.broadcast_to(np.asarray(steps, dtype=float), (m,)).copy() \
@@ -38,9 +43,14 @@ class CentralDifferenceProbe:
         self.steps = steps_arr
         self.min_feature_change = positive("min_feature_change", min_feature_change, allow_zero=True)
         self.f0 = None if f0 is None else as_vector("f0", f0)
+        self.max_growth = positive("max_growth", max_growth)
+        if self.max_growth < 1.0:
+            raise ServoInputError(f"max_growth: expected >= 1 (1 = never grow), got {max_growth!r}")
+        self._first_steps = self.steps.copy()
         self._targets = [self.r0 + s * h * np.eye(m)[j]
                          for j, h in enumerate(self.steps) for s in (+1.0, -1.0)]
         self._records: list[tuple[np.ndarray, np.ndarray | None]] = []
+        self.regrown: list[int] = []         # axes probed again with a larger step, in order
 
     @property
     def m(self) -> int:
@@ -73,6 +83,7 @@ class CentralDifferenceProbe:
         if size is not None and f.shape != size:
             raise ServoInputError(f"features: expected {size[0]} values, got {f.shape[0]}")
         self._records.append((r, f))
+        self._grow_if_too_small()
 
     def can_do_without(self) -> bool:
         """Whether the pose now due may go unseen: the other pose of its axis was seen (or is
@@ -87,6 +98,36 @@ class CentralDifferenceProbe:
         if not self.can_do_without():
             raise ServoInputError("record_unseen: this axis needs the features at this pose")
         self._records.append((as_vector("r_measured", r_measured, self.m), None))
+        self._grow_if_too_small()
+
+    def _axis_change(self, j: int) -> tuple[float, float, bool]:
+        """(feature change, measured displacement, one-sided) of axis j's recorded pair."""
+        (r_plus, f_plus), (r_minus, f_minus) = self._records[2 * j], self._records[2 * j + 1]
+        one_sided = f_plus is None or f_minus is None
+        if f_plus is None:
+            r_plus, f_plus = self.r0, self.f0
+        if f_minus is None:
+            r_minus, f_minus = self.r0, self.f0
+        df = f_plus - f_minus
+        return float(np.sqrt(df @ df)), float(r_plus[j] - r_minus[j]), one_sided
+
+    def _grow_if_too_small(self) -> None:
+        """After an axis's second pose: too small a change → probe that axis again, step × 2."""
+        n = len(self._records)
+        if n % 2:
+            return
+        j = n // 2 - 1
+        change, dr, one_sided = self._axis_change(j)
+        if change >= self.min_feature_change or abs(dr) < 0.1 * self.steps[j]:
+            return                        # fine, or a robot that stopped short: growing won't help
+        grown = min(2.0 * self.steps[j], self.max_growth * self._first_steps[j])
+        if grown <= self.steps[j]:
+            return                        # at the growth limit: jacobian() says why
+        self.steps[j] = grown
+        e = np.eye(self.m)[j]
+        self._targets[2 * j], self._targets[2 * j + 1] = self.r0 + grown * e, self.r0 - grown * e
+        del self._records[2 * j:]
+        self.regrown.append(j)
 
     def jacobian(self) -> np.ndarray:
         """The Jacobian (k × m): central differences, one-sided where a pose was unseen;
@@ -96,21 +137,21 @@ class CentralDifferenceProbe:
                                   f"probe moves recorded")
         cols = []
         for j in range(self.m):
+            change, dr, one_sided = self._axis_change(j)
+            if abs(dr) < 0.1 * self.steps[j]:
+                requested = (1.0 if one_sided else 2.0) * self.steps[j]
+                raise ProbeError(j, change, self.min_feature_change,
+                                 f"robot moved only {dr:.4g} of the requested {requested:.4g}")
+            if change < self.min_feature_change:
+                grown = self.steps[j] / self._first_steps[j]
+                raise ProbeError(j, change, self.min_feature_change,
+                                 f"with the step grown {grown:g}x to {self.steps[j]:.4g}" if grown > 1 else "")
             (r_plus, f_plus), (r_minus, f_minus) = self._records[2 * j], self._records[2 * j + 1]
             if f_plus is None:
                 r_plus, f_plus = self.r0, self.f0
             if f_minus is None:
                 r_minus, f_minus = self.r0, self.f0
-            dr = r_plus[j] - r_minus[j]
-            df = f_plus - f_minus
-            change = float(np.sqrt(df @ df))
-            if abs(dr) < 0.1 * self.steps[j]:
-                requested = (1.0 if any(x is self.r0 for x in (r_plus, r_minus)) else 2.0) * self.steps[j]
-                raise ProbeError(j, change, self.min_feature_change,
-                                 f"robot moved only {dr:.4g} of the requested {requested:.4g}")
-            if change < self.min_feature_change:
-                raise ProbeError(j, change, self.min_feature_change)
-            cols.append(df / dr)
+            cols.append((f_plus - f_minus) / (r_plus[j] - r_minus[j]))
         return np.column_stack(cols)
 
 

@@ -130,7 +130,7 @@ class ServoLoop:
         if step is ProbeStep.NEXT:
             return self._probing(f"probe move {n + 1}", self._probe.next_target())
         J0 = self._probe.jacobian()      # ProbeError propagates: the caller must know why
-        self.estimator.reset(J0, self.probe_steps)
+        self.estimator.reset(J0, self._probe.steps)
         self.controller.reset()
         if not features.complete:
             self._return_to = self._probe.r0

@@ -42,8 +42,8 @@ class ProbeStepper:
     """
 
     def __init__(self, r0, steps, min_feature_change: float = 1.0, settle_ticks: int = 1,
-                 lost_ticks: int = 0, f0=None):
-        self.probe = CentralDifferenceProbe(r0, steps, min_feature_change, f0)
+                 lost_ticks: int = 0, f0=None, max_growth: float = 8.0):
+        self.probe = CentralDifferenceProbe(r0, steps, min_feature_change, f0, max_growth)
         self.settle_ticks = settle_ticks
         self.lost_ticks = lost_ticks
         self._wait = 0
@@ -52,6 +52,11 @@ class ProbeStepper:
     @property
     def r0(self) -> np.ndarray:
         return self.probe.r0
+
+    @property
+    def steps(self) -> np.ndarray:
+        """The probe steps in use (grown where a step moved the features too little)."""
+        return self.probe.steps
 
     @property
     def moves_recorded(self) -> int:
