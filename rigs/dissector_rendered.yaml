@@ -16,3 +16,5 @@ detectors:
   tip_shadow: {plugin: taper_tip, params: {mode: shadow}}
   cone_vertex: {plugin: cone_vertex}
   blade_centre: {plugin: blade_centre}
+envelope:                      # the stage's travel (see docs/safety.md)
+  workspace: {x: [0, 100000], y: [0, 100000], z: [0, 100000]}

@@ -16,3 +16,5 @@ detectors:
   tip_shadow: {plugin: projected_point, params: {points: [tool_shadow]}}
   cone_vertex: {plugin: projected_point, params: {points: [cone_vertex]}}
   blade_centre: {plugin: projected_point, params: {points: [blade_centre]}}
+envelope:                      # the stage's travel (see docs/safety.md)
+  workspace: {x: [0, 100000], y: [0, 100000], z: [0, 100000]}

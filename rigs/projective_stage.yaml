@@ -16,3 +16,5 @@ detectors:
   cone_vertex: {plugin: projected_point, params: {points: [cone_vertex]}}
   blade_centre: {plugin: projected_point, params: {points: [blade_centre]}}
   tray_mark: {plugin: projected_point, params: {points: [tray_point]}}
+envelope:                      # the stage's travel (see docs/safety.md)
+  workspace: {x: [0, 100000], y: [0, 100000], z: [0, 100000]}

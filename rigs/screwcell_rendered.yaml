@@ -26,3 +26,5 @@ detectors:
   screw2_axis: {plugin: screw_axis, params: {near: {overhead: [0.52, 0.76], side: [0.63, 0.63]}}}
   screw3_head: {plugin: screw_head, params: {near: {overhead: [0.32, 0.65], side: [0.55, 0.79]}}}
   screw3_axis: {plugin: screw_axis, params: {near: {overhead: [0.32, 0.65], side: [0.55, 0.79]}}}
+envelope:                      # a box around the platform and its screws (see docs/safety.md)
+  workspace: {x: [400, 1000], y: [-300, 300], z: [50, 500], alpha: [-45, 45], beta: [-45, 45]}

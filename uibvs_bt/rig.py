@@ -8,6 +8,7 @@ A rig file::
     robot:     {plugin: projective_stage, params: {noise_px: 0.0}}
     cameras:   {overhead: {plugin: projective}, side: {plugin: projective}}
     detectors: {forceps_tip: {plugin: projected_point, params: {points: [tool_tip]}}}
+    envelope:  {workspace: {x: [0, 100000]}, max_step: {x: 2000}}   # see uibvs_bt.safety
 
 The same task runs on any rig that binds its roles. Plugins are built in file order — robot,
 cameras, detectors — so a simulated world made by the robot plugin can serve the cameras.
@@ -21,14 +22,15 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ValidationError
 
-from .interfaces import RigContext, WallClock
+from .interfaces import DeadReckoning, IncrementalRobot, RigContext, Robot, WallClock
 from .registry import PluginError, Registry, did_you_mean
+from .safety import Envelope, EnvelopeSpec
 from .tree.context import Rig
 from .tree.spec import pydantic_diagnostics
 from .tree.source import (Diagnostic, InvalidFile, LDict, Mark, key_mark_of, load_yaml_file,
                           mark_of, plain)
 
-RIG_KEYS = ("rig", "description", "frame_rate_hz", "robot", "cameras", "detectors", "task_params")
+RIG_KEYS = ("rig", "description", "frame_rate_hz", "robot", "cameras", "detectors", "envelope", "task_params")
 SECTION_KIND = {"robot": "robots", "cameras": "cameras", "detectors": "detectors"}
 
 
@@ -58,6 +60,9 @@ class RigSpec:
     # detectors' noise): they replace the task file's values, `--set` replaces both; names a task
     # does not declare are not used by it (a rig serves several tasks).
     task_params: dict = field(default_factory=dict)
+    envelope: EnvelopeSpec = field(default_factory=EnvelopeSpec)    # the safety envelope
+    envelope_mark: Mark | None = None
+    envelope_axis_marks: dict[str, Mark] = field(default_factory=dict)   # axis → where first named
 
     def roles(self) -> dict[str, set[str]]:
         return {"cameras": set(self.cameras), "detectors": set(self.detectors)}
@@ -179,11 +184,43 @@ def validate_rig(doc: dict, registry: Registry, path: Path | None, diags=None) -
                                 "parameter name → value", expected="task_params: {tolerance_px: 0.5}",
                                 found=repr(plain(task_params))))
         task_params = {}
+    envelope = _envelope(doc, top, robot, registry, diags)
     if diags:
         raise InvalidFile(diags)
     name = doc.get("rig") or (path.stem if path else "rig")
+    axis_marks = {}
+    for section in (doc.get("envelope") or {}).values():
+        for axis in section if isinstance(section, dict) else ():
+            axis_marks.setdefault(str(axis), key_mark_of(section, axis))
     return RigSpec(str(name), path, float(rate), robot, sections["cameras"], sections["detectors"],
-                   plain(doc), plain(task_params))
+                   plain(doc), plain(task_params), envelope, mark_of(doc, "envelope", top), axis_marks)
+
+
+def _envelope(doc: dict, top: Mark, robot: PluginBinding | None, registry: Registry,
+              diags: list[Diagnostic]) -> EnvelopeSpec:
+    """The rig's `envelope:` checked; a robot plugin that moves real hardware
+    (`REQUIRES_ENVELOPE = True`) needs one with a workspace and a max_step."""
+    body = doc.get("envelope")
+    mark = mark_of(doc, "envelope", top)
+    spec = EnvelopeSpec()
+    if body is not None and not isinstance(body, dict):
+        diags.append(Diagnostic(mark, "envelope must be a mapping", expected="envelope: {workspace: {...}, "
+                                "max_step: {...}}", found=repr(plain(body))))
+        return spec
+    if body is not None:
+        try:
+            spec = EnvelopeSpec.model_validate(plain(body))
+        except ValidationError as exc:
+            diags.extend(pydantic_diagnostics(exc, EnvelopeSpec, body, mark, "the envelope")[0])
+            return spec
+    needs = robot is not None and getattr(registry.get("robots", robot.plugin).factory, "REQUIRES_ENVELOPE", False)
+    if needs and not (spec.workspace and spec.max_step):
+        diags.append(Diagnostic(mark if body is not None else robot.mark,
+                                f"robot plugin {robot.plugin!r} moves real hardware: the rig needs an envelope "
+                                f"with a workspace and a max_step for every axis",
+                                expected="envelope: {workspace: {<axis>: [min, max]}, max_step: {<axis>: step}}",
+                                found=repr(plain(body)) if body is not None else "no envelope"))
+    return spec
 
 
 def build_rig(spec: RigSpec, registry: Registry, seed: int | None = None) -> tuple[Rig, RigContext]:
@@ -201,8 +238,32 @@ def build_rig(spec: RigSpec, registry: Registry, seed: int | None = None) -> tup
                                                   f"{type(exc).__name__}: {exc}")]) from exc
 
     robot = make(spec.robot)
+    if not isinstance(robot, Robot) and isinstance(robot, IncrementalRobot):
+        robot = DeadReckoning(robot)          # it reports increments only: sum them
     cameras = {role: make(b) for role, b in spec.cameras.items()}
     detectors = {role: make(b) for role, b in spec.detectors.items()}
     ctx.role = None
     clock = ctx.clock or WallClock(1.0 / spec.frame_rate_hz)
-    return Rig(spec.name, robot, cameras, detectors, clock, ctx.ground_truth), ctx
+    envelope = _resolve_envelope(spec, robot, registry, clock.period_s)
+    return Rig(spec.name, robot, cameras, detectors, clock, ctx.ground_truth, envelope), ctx
+
+
+def _resolve_envelope(spec: RigSpec, robot, registry: Registry, period_s: float) -> Envelope:
+    """The envelope on the built robot's axes; InvalidFile for an axis it does not have (or, for
+    hardware, an axis left without limits)."""
+    names = tuple(robot.coordinate_names)
+    unknown = sorted(spec.envelope.axes_named() - set(names))
+    if unknown:
+        hint = did_you_mean(unknown[0], names)
+        raise InvalidFile([Diagnostic(spec.envelope_axis_marks.get(unknown[0], spec.envelope_mark),
+                                      f"envelope: robot plugin {spec.robot.plugin!r} has no axis {unknown[0]!r}",
+                                      expected=", ".join(names), found=repr(unknown[0]),
+                                      hint=f"did you mean {hint!r}?" if hint else None)])
+    envelope = Envelope.resolve(spec.envelope, names, period_s)
+    if getattr(registry.get("robots", spec.robot.plugin).factory, "REQUIRES_ENVELOPE", False):
+        bare = [n for n in names if n not in spec.envelope.workspace or n not in spec.envelope.max_step]
+        if bare:
+            raise InvalidFile([Diagnostic(spec.envelope_mark, f"envelope: axis {bare[0]!r} of robot plugin "
+                                          f"{spec.robot.plugin!r} has no workspace or max_step; real "
+                                          f"hardware needs both for every axis")])
+    return envelope

@@ -22,6 +22,7 @@ from . import __version__
 from .record import RunRecorder, new_run_dir
 from .registry import Registry
 from .rig import RigSpec, build_rig
+from .safety import EnvelopeRefusal
 from .tree.build import build_tree
 from .tree.context import RunContext
 from .tree.spec import TaskSpec
@@ -128,7 +129,7 @@ class TaskRun:
         truth = self.rig.ground_truth()
         if truth:
             self.recorder.set_ground_truth(truth)
-        self.ctx = RunContext(self.rig, store=self.recorder.store)
+        self.ctx = RunContext(self.rig, store=self.recorder.store, event=self.recorder.event)
         self.root = build_tree(task, registry, self.ctx)
         self.nodes = list(self.root.iterate())
         self._last_status = {id(n): Status.INVALID for n in self.nodes}
@@ -142,7 +143,7 @@ class TaskRun:
         try:
             self.root.stop(Status.INVALID)
         finally:
-            self.robot.stop()
+            self.ctx.robot.stop()
             self.recorder.event(self.rig.clock.now(), "robot", "STOP", f"stop issued: {why}")
 
     def snapshot(self, leaf_name: str) -> None:
@@ -172,7 +173,12 @@ class TaskRun:
         self.tick += 1
         tick, root, ctx = self.tick, self.root, self.ctx
         ctx.begin_tick(tick)
-        root.tick_once()
+        try:
+            root.tick_once()
+        except EnvelopeRefusal as exc:      # a leaf that does not handle a refusal itself
+            self.stop_robot(f"safety envelope: {exc}")
+            self.record_events(self.rig.clock.now())
+            return "failed", f"safety envelope: {exc}"
         t = self.rig.clock.now()
         tel = ctx.telemetry
         tip = root.tip()

@@ -10,21 +10,24 @@ is not a context but the bundle of built services both the runner and the leaves
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Callable
 
 import numpy as np
 
 from ..interfaces import Camera, Clock, Detection, Detector, Frame, Robot, detect_all
+from ..safety import Envelope, GuardedRobot, guard_robot
 
 
 @dataclass
 class Goal:
-    """A goal as `detect` saw it: image points (P, 2) and image angle per camera, averaged."""
+    """A goal as `detect` saw it: image points (P, 2) and image angle per camera, averaged, and
+    the spread of the points over those frames (px; None when unknown, e.g. a given goal)."""
 
     points: dict[str, np.ndarray]
     angles: dict[str, float | None]
     frames: int
+    noise_px: dict[str, float | None] = field(default_factory=dict)
 
 
 @dataclass
@@ -80,6 +83,7 @@ class Rig:
     detectors: dict[str, Detector]
     clock: Clock
     ground_truth: Callable[[], dict | None] = lambda: None
+    envelope: Envelope | None = None       # None: only the default limits (see uibvs_bt.safety)
 
 
 @dataclass
@@ -96,43 +100,90 @@ class Telemetry:
 
 
 class RunContext:
-    """Handed to every leaf: rig, blackboard, result store, and per-tick frame/detection caches."""
+    """Handed to every leaf: rig, blackboard, result store, and per-tick frame/detection caches.
 
-    def __init__(self, rig: Rig, store: Callable[[str, dict, dict, dict], None] | None = None):
+    Leaves reach the robot as `robot`, a `GuardedRobot` that enforces the rig's safety envelope.
+    Frames whose timestamp is not newer than the camera's previous one (stale) and detections
+    with non-finite values count as not found. `event(time_s, node, status, message)` records
+    what the guard and the frame watchdog did."""
+
+    def __init__(self, rig: Rig, store: Callable[[str, dict, dict, dict], None] | None = None,
+                 event: Callable[[float, str, str, str], None] | None = None):
         self.rig = rig
         self.blackboard = Blackboard()
         self._store = store
+        self._event = event or (lambda time_s, node, status, message: None)
         self.stored: dict[str, Coordinates] = {}
         self.tick = 0
         self.telemetry = Telemetry()
         self._frames: dict[str, Frame] = {}
+        self._stale: dict[str, str] = {}                 # camera → why this tick's frame is stale
+        self._last_time: dict[str, float] = {}           # camera → timestamp of its last fresh frame
         self._detections: dict[tuple[str, tuple[str, ...]], list[Detection]] = {}
+        self._steering_seen: bool | None = None
+        envelope = rig.envelope or Envelope.resolve(None, rig.robot.coordinate_names, rig.clock.period_s)
+        self.robot: GuardedRobot = guard_robot(rig.robot, envelope, rig.clock.period_s,
+                                               observation=lambda: self._steering_seen,
+                                               event=lambda status, message: self.event("envelope", status, message))
 
-    @property
-    def robot(self) -> Robot:
-        return self.rig.robot
+    def event(self, node: str, status: str, message: str) -> None:
+        """An events.jsonl line at the rig clock's time."""
+        self._event(self.rig.clock.now(), node, status, message)
 
     def begin_tick(self, tick: int) -> None:
         """Called by the runner before each tree tick: frames are grabbed at most once a tick."""
         self.tick = tick
         self._frames.clear()
+        self._stale.clear()
         self._detections.clear()
+        self._steering_seen = None
         self.telemetry = Telemetry()
+        self.robot.begin_tick()
+
+    def steering_features(self, complete: bool) -> None:
+        """A leaf reports whether the features it steers the robot by were all seen this tick;
+        the guard bounds motion commanded while they were not (see `uibvs_bt.safety`)."""
+        self._steering_seen = bool(complete) and self._steering_seen is not False
 
     def frames(self, cameras: tuple[str, ...]) -> list[Frame]:
         out = []
         for name in cameras:
             if name not in self._frames:
-                self._frames[name] = self.rig.cameras[name].grab()
+                frame = self.rig.cameras[name].grab()
+                self._frames[name] = frame
+                self._watch(name, frame)
             out.append(self._frames[name])
         return out
 
+    def _watch(self, camera: str, frame: Frame) -> None:
+        """The stale-frame watchdog: a frame no newer than the camera's last one is not news."""
+        last = self._last_time.get(camera)
+        t = float(frame.time_s)
+        if not np.isfinite(t) or (last is not None and t <= last):
+            self._stale[camera] = (f"stale frame from camera {camera}: timestamp {t:.6g} s is not newer "
+                                   f"than the last one ({last:.6g} s)" if last is not None else
+                                   f"camera {camera} gave a frame without a finite timestamp")
+            self.event(camera, "STALE", self._stale[camera])
+            return
+        self._last_time[camera] = t
+
     def detect(self, detector: str, cameras: tuple[str, ...]) -> list[Detection]:
-        """Detections of one detector role in the given cameras, computed once per tick."""
+        """Detections of one detector role in the given cameras, computed once per tick; a stale
+        frame or a non-finite result is a detection that found nothing."""
         key = (detector, cameras)
         if key not in self._detections:
-            self._detections[key] = detect_all(self.rig.detectors[detector], self.frames(cameras))
+            frames = self.frames(cameras)
+            found = detect_all(self.rig.detectors[detector], frames)
+            self._detections[key] = [self._checked(detector, f.camera, d) for f, d in zip(frames, found)]
         return self._detections[key]
+
+    def _checked(self, role: str, camera: str, det: Detection) -> Detection:
+        if camera in self._stale:
+            return Detection.not_found(self._stale[camera])
+        if det.found and ((det.points is not None and not np.all(np.isfinite(det.points)))
+                          or (det.angle is not None and not np.isfinite(det.angle))):
+            return Detection.not_found(f"{role} returned non-finite values in camera {camera}")
+        return det
 
     def tick_frames(self) -> dict[str, Frame]:
         """Frames grabbed this tick, by camera."""

@@ -13,6 +13,7 @@ from typing import Callable
 import numpy as np
 from py_trees.common import Status
 
+from ...safety import EnvelopeRefusal
 from ...servo import Features, Outcome, ProbeError, ServoInputError, ServoLoop
 from .base import Leaf
 
@@ -59,7 +60,10 @@ class ServoDrive:
         if tick.target is not None:
             full = r.copy()
             full[self.axes] = tick.target
-            robot.command(full)
+            try:
+                robot.command(full)
+            except EnvelopeRefusal as exc:
+                return leaf.fail(f"safety envelope: {exc}")
             tel.target = full
         return leaf.running(tick.reason or tick.phase.value)
 
@@ -71,7 +75,10 @@ class ServoDrive:
         if isinstance(finish, str):
             return self.leaf.fail(finish)
         if finish is not None:
-            robot.command(finish)
+            try:
+                robot.command(finish)
+            except EnvelopeRefusal as exc:
+                return self.leaf.fail(f"safety envelope: {exc}")
             self.leaf.ctx.telemetry.target = finish
             return self.leaf.running("converged: final move")
         return self.leaf.running("converged: settling")

@@ -13,6 +13,7 @@ import numpy as np
 from py_trees.common import Status
 from pydantic import Field
 
+from ...safety import EnvelopeRefusal
 from ...servo import ProbeError, ProbeStep, ProbeStepper, ProbeWait
 from ..context import JacobianEstimate
 from ..ports import OptionalIn, Out
@@ -45,16 +46,23 @@ class InitJacobian(AxesLeaf):
         self._r_full = self.ctx.robot.coordinates().copy()
         self._probe = ProbeStepper(self._r_full[self._axes], self._steps, p.min_feature_change,
                                    settle_ticks=p.settle_ticks)
-        self._command(self._probe.next_target())
+        self._refused = self._command(self._probe.next_target())
 
-    def _command(self, target_axes) -> None:
+    def _command(self, target_axes) -> str:
+        """Command a probe pose; why the safety envelope refused it, or ""."""
         full = self._r_full.copy()
         full[self._axes] = target_axes
-        self.ctx.robot.command(full)
+        try:
+            self.ctx.robot.command(full)
+        except EnvelopeRefusal as exc:
+            return f"safety envelope: {exc}"
         self.ctx.telemetry.target = full
+        return ""
 
     def update(self) -> Status:
         robot = self.ctx.robot
+        if self._refused:
+            return self.fail(self._refused)
         waiting = self._probe.wait(robot.is_settled())
         if waiting is ProbeWait.MOVING:
             return self.running("probing: moving")
@@ -65,8 +73,8 @@ class InitJacobian(AxesLeaf):
         if not f.complete:
             return self.fail(f"tool not seen during the probe by {', '.join(f.missing)}")
         if self._probe.record(robot.coordinates()[self._axes], f) is ProbeStep.NEXT:
-            self._command(self._probe.next_target())
-            return self.running("probing")
+            refused = self._command(self._probe.next_target())
+            return self.fail(refused) if refused else self.running("probing")
         try:
             J = self._probe.jacobian()
         except ProbeError as exc:

@@ -9,6 +9,7 @@ from py_trees.common import Status
 from pydantic import Field
 
 from ...interfaces import UnitConversions
+from ...safety import EnvelopeRefusal
 from ..context import Coordinates
 from ..ports import LeafParams, OptionalIn, OptionalOut
 from .base import AxesLeaf, Leaf
@@ -52,6 +53,7 @@ class _Move(Leaf):
     """Commands one target when it starts and succeeds once the robot has settled there."""
 
     _target: np.ndarray | None = None       # set by initialise
+    _refused = ""                           # why the envelope refused the move, set by initialise
 
     def target(self, r: np.ndarray) -> np.ndarray:
         raise NotImplementedError
@@ -66,9 +68,15 @@ class _Move(Leaf):
         r = self.ctx.robot.coordinates().copy()
         self._target = self.target(r)
         self._t0 = self.ctx.rig.clock.now()
-        self.ctx.robot.command(self._target)
+        try:
+            self.ctx.robot.command(self._target)
+            self._refused = ""
+        except EnvelopeRefusal as exc:
+            self._refused = f"safety envelope: {exc}"
 
     def update(self) -> Status:
+        if self._refused:
+            return self.fail(self._refused)
         self.ctx.telemetry.target = self._target
         if self.ctx.robot.is_settled():
             return self.succeed("arrived")

@@ -34,7 +34,11 @@ class FeatureSource:
                                 f"axis detector (two points or an angle)")
 
     def observe(self) -> Features:
-        dets = self.ctx.detect(self.tool, self.cameras)
+        f = self._features(self.ctx.detect(self.tool, self.cameras))
+        self.ctx.steering_features(f.complete)
+        return f
+
+    def _features(self, dets) -> Features:
         if self.kind == "point":
             pts = [d.points if d.found else None for d in dets]
             n = next((p.shape[0] for p in pts if p is not None), 1)
@@ -77,6 +81,7 @@ class ShadowDistanceSource:
         s = self.ctx.detect(self.shadow, self.camera)[0]
         f = distance_feature(t.points[0] if t.found else None,
                              s.points[0] if s.found else None, name=self.camera[0])
+        self.ctx.steering_features(f.complete)
         if f.complete:
             self.seen.append((float(self.ctx.robot.coordinates()[self.axis]), float(f.values[0])))
         return f
