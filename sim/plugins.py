@@ -20,6 +20,7 @@ from pydantic import BaseModel, ConfigDict, Field, PositiveInt
 
 from uibvs_bt.interfaces import Detection, Frame, RigContext, validate_params
 
+from .worlds.eye_in_hand import eye_in_hand_world
 from .worlds.projective import ProjectiveCamera, ProjectiveWorld, SimClock, stage_world
 from .worlds.screws import screwdriving_world
 
@@ -181,6 +182,46 @@ class ProjectiveUR10Robot(ScrewdriverRobot):
     def build_world(self, p, seed: int):
         return screwdriving_world(seed=seed, noise_px=p.noise_px, camera_angle_deg=p.camera_angle_deg,
                                   image_size=tuple(p.image_size), spin_drive=p.spin_drive, **tool_limits(p))
+
+
+class ProjectiveEyeInHandRobot(SimPlugin):
+    """Simulated free camera over a 0.5 m square (Corke's 6-DoF eye-in-hand IBVS); reports increments only."""
+
+    class Params(BaseModel):
+        model_config = ConfigDict(extra="forbid")
+
+        seed: int | None = Field(None, description="pixel-noise seed; None uses the rig's seed, then 0")
+        noise_px: float = Field(0.0, ge=0.0, description="Gaussian pixel noise std of the camera (px)")
+        speed_m_s: float = Field(1.0, gt=0.0, description="translation speed limit per axis (m/s)")
+        speed_rad_s: float = Field(1.0, gt=0.0, description="rotation speed limit per axis (rad/s)")
+        frame_rate_hz: FrameRate = None
+        realtime_factor: RealtimeFactor = None
+
+    def build(self, p, context: RigContext) -> None:
+        world = eye_in_hand_world(seed=world_seed(p.seed, context), noise_px=p.noise_px,
+                                  speed_m_s=p.speed_m_s, speed_rad_s=p.speed_rad_s)
+        self.world = world
+        self._camera = world.robot
+        self.coordinate_names = world.robot.coordinate_names
+        self.coordinate_units = world.robot.coordinate_units
+        context.shared["world"] = world
+        rate = p.frame_rate_hz or context.shared.get("frame_rate_hz", 30.0)
+        context.clock = SimClock(world, 1.0 / rate, p.realtime_factor)
+
+    def move_by(self, delta) -> None:
+        self._camera.move_by(delta)
+
+    def moved(self) -> np.ndarray:
+        return self._camera.moved()
+
+    def stop(self) -> None:
+        self._camera.stop()
+
+    def is_settled(self) -> bool:
+        return self._camera.is_settled()
+
+    def speed_limits(self) -> np.ndarray:
+        return self._camera.speed_limits()
 
 
 class RenderedDissectorRobot(WorldRobot):

@@ -44,6 +44,61 @@ class Robot(Protocol):
 
 
 @runtime_checkable
+class IncrementalRobot(Protocol):
+    """A robot that knows how far it moved, not where it is (e.g. a velocity-controlled arm
+    steered in its tool frame, or a free camera). The rig wraps it in `DeadReckoning`, which
+    gives the `Robot` protocol on the sum of its increments, so leaves and the servo see
+    coordinates relative to where the run started."""
+
+    coordinate_names: tuple[str, ...]
+    coordinate_units: tuple[str, ...]
+
+    def move_by(self, delta: np.ndarray) -> None:
+        """Move by `delta` (shape (m,)) from where it is now, preempting the previous move."""
+
+    def moved(self) -> np.ndarray:
+        """The measured displacement since the last call, shape (m,)."""
+
+    def stop(self) -> None: ...
+
+    def is_settled(self) -> bool: ...
+
+    def speed_limits(self) -> np.ndarray: ...
+
+
+class DeadReckoning:
+    """The `Robot` protocol over an `IncrementalRobot`: coordinates are the sum of the measured
+    increments since the start (zeros), and an absolute target becomes the move by its
+    difference from there. Any coordinates that are consistent between ticks serve the servo:
+    the image Jacobian is estimated against them, never assumed."""
+
+    def __init__(self, robot: IncrementalRobot):
+        self.incremental = robot
+        self.coordinate_names = tuple(robot.coordinate_names)
+        self.coordinate_units = tuple(robot.coordinate_units)
+        self._r = np.zeros(len(self.coordinate_names))
+
+    def coordinates(self) -> np.ndarray:
+        self._r = self._r + np.asarray(self.incremental.moved(), dtype=float)
+        return self._r.copy()
+
+    def command(self, target: np.ndarray) -> None:
+        target = np.asarray(target, dtype=float)
+        if target.shape != self._r.shape or not np.all(np.isfinite(target)):
+            raise ValueError(f"target: expected {self._r.size} finite values, got {target!r}")
+        self.incremental.move_by(target - self.coordinates())
+
+    def stop(self) -> None:
+        self.incremental.stop()
+
+    def is_settled(self) -> bool:
+        return self.incremental.is_settled()
+
+    def speed_limits(self) -> np.ndarray:
+        return np.asarray(self.incremental.speed_limits(), dtype=float)
+
+
+@runtime_checkable
 class UnitConversions(Protocol):
     """Optional robot capability: other units to report stored results in (e.g. counts → mm)."""
 

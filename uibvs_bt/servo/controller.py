@@ -100,6 +100,8 @@ class ControllerConfig:
     """Settings of the control law and its stop rules; validated on construction.
 
     `tolerance` is per feature group (e.g. pixels per camera), a scalar or one per group.
+    `point_tolerance` (optional, point features) also requires every image point — each
+    consecutive (u, v) pair — to be within it: "every point within X px".
     `max_step` (robot units per tick, per axis) usually comes from `max_step_from_speed`.
     """
 
@@ -114,6 +116,7 @@ class ControllerConfig:
     divergence_ratio: float = 4.0
     max_ticks: int = 3000
     lost_ticks: int = 3
+    point_tolerance: float | None = None
 
     def __post_init__(self) -> None:
         self.max_step = as_vector("max_step", self.max_step)
@@ -122,6 +125,8 @@ class ControllerConfig:
         tol = np.atleast_1d(np.asarray(self.tolerance, dtype=float))
         if tol.ndim != 1 or not np.all(np.isfinite(tol)) or np.any(tol <= 0):
             raise ServoInputError(f"tolerance: expected positive value(s), got {self.tolerance!r}")
+        if self.point_tolerance is not None:
+            positive("point_tolerance", self.point_tolerance)
         positive("gain", self.gain)
         positive("damping", self.damping, allow_zero=True)
         for name in ("settle_ticks", "stall_window", "max_ticks"):
@@ -216,7 +221,7 @@ class ServoController:
         tol = self._tolerance(n_groups)
 
         settled = self._settled_error(error)
-        if settled is not None and np.all(features.group_norms(settled) <= tol):
+        if settled is not None and np.all(features.group_norms(settled) <= tol) and self._points_within(settled):
             return ControlStep(Outcome.CONVERGED, zero, group_err, worst)
         if worst > c.divergence_ratio * self._best and worst > tol.max():
             return ControlStep(Outcome.DIVERGED, zero, group_err, worst)
@@ -236,6 +241,15 @@ class ServoController:
         if not np.all(np.isfinite(dr)):
             raise ServoInputError("J: the control law produced a non-finite step; check the Jacobian")
         return ControlStep(Outcome.RUNNING, dr, group_err, worst, gain, clamped, cond)
+
+    def _points_within(self, error: np.ndarray) -> bool:
+        """Every (u, v) pair of the error within `point_tolerance` (True when it is not set)."""
+        tol = self.config.point_tolerance
+        if tol is None:
+            return True
+        if error.size % 2:
+            raise ServoInputError(f"point_tolerance: needs point features ((u, v) pairs), got {error.size} values")
+        return bool(np.all(np.hypot(error[0::2], error[1::2]) <= tol))
 
     def _stalled(self) -> bool:
         h = np.fromiter(self._history, float)

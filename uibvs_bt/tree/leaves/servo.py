@@ -53,6 +53,9 @@ class ImageServo(AxesLeaf):
     def min_feature_change(self) -> float:
         return 1.0
 
+    def point_tolerance(self) -> float | None:
+        return None
+
     def report_error(self, worst: float) -> None:
         self.ctx.telemetry.error_px = worst
 
@@ -78,7 +81,8 @@ class ImageServo(AxesLeaf):
         period = self.ctx.rig.clock.period_s
         config = ControllerConfig(max_step=speed * period, tolerance=self.tolerance(), gain=p.gain,
                                   damping=p.damping, settle_ticks=p.settle_ticks,
-                                  max_ticks=p.max_ticks, lost_ticks=p.lost_ticks)
+                                  max_ticks=p.max_ticks, lost_ticks=p.lost_ticks,
+                                  point_tolerance=self.point_tolerance())
         estimator = make_estimator(p.estimator, min_feature_step=self.min_feature_step())
         self._loop = ServoLoop(goal_vec, estimator, config, probe_steps=steps,
                                min_feature_change=self.min_feature_change(), max_reinits=p.max_reinits,
@@ -135,9 +139,16 @@ class PointServo(ImageServo):
                                                                   "to change f by less than this (px)")
         goal_points: Optional[list[int]] = Field(None, description="which goal points to servo to "
                                                                    "(default: all)")
+        point_tolerance_px: Optional[float] = Field(
+            None, gt=0, allow_inf_nan=False,
+            description="also require every image point within this of its goal (px); default: only "
+                        "tolerance_px per camera")
 
     def source_options(self) -> dict:
         return {"goal_points": self.params.goal_points}
+
+    def point_tolerance(self) -> float | None:
+        return self.params.point_tolerance_px
 
 
 class OrientationServo(ImageServo):

@@ -1,0 +1,134 @@
+"""The 6-DoF eye-in-hand problem (Corke §15.2.2) over seeds: does the shipped task converge with
+pixel noise, how far does the camera stray from the straight path, and how large is its largest
+step per frame?
+
+    uibvs study eye_in_hand [--seeds 20] [--first-seed 0] [--noise 0.3] [--out DIR]
+                            [--set [rig.]PATH=VALUE ...]
+
+Runs `tasks/eye_in_hand.yaml` on `rigs/projective_eye_in_hand.yaml` once per seed (the seed draws
+the pixel noise) and writes `table.md` (one row per seed, then the summary) and `results.yaml`
+into OUT. The summary's last line reads
+`eye_in_hand: converged K/N, worst path deviation D m, largest step S m / A rad, steps above the envelope E`.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from uibvs_bt.registry import default_registry
+from uibvs_bt.rig import load_rig, parse_overrides
+from uibvs_bt.runner import run_task
+from uibvs_bt.tree.source import InvalidFile
+from uibvs_bt.tree.spec import load_task
+
+from . import REPO_ROOT as ROOT
+
+TASK = ROOT / "tasks" / "eye_in_hand.yaml"
+RIG = ROOT / "rigs" / "projective_eye_in_hand.yaml"
+
+
+@dataclass
+class EyeInHandRun:
+    seed: int
+    status: str
+    reason: str
+    ticks: int
+    final_error_px: float        # largest goal-pixel error of the last frame (noise-free projection)
+    path_deviation_m: float      # farthest the camera centre got from the straight start → goal line
+    max_step_m: float            # largest camera translation between two frames
+    max_step_rad: float          # largest camera rotation between two frames
+    steps_above_envelope: int    # frames whose move exceeded the rig envelope's max_step
+    final_distance_m: float      # camera centre to the goal pose at the end
+
+
+def run_once(seed: int, noise_px: float, out: Path, rig_overrides: dict | None = None,
+             task_params: dict | None = None) -> EyeInHandRun:
+    reg = default_registry()
+    spec = load_rig(RIG, reg, {"robot.params.noise_px": noise_px, **(rig_overrides or {})})
+    task = load_task(TASK, reg, spec.roles(), task_params or {})
+    seen = {}
+    poses: list[tuple[np.ndarray, np.ndarray]] = []
+
+    def watch(tick, ctx):
+        world = seen.setdefault("world", ctx.rig.robot.incremental.world)
+        poses.append((world.robot.p_wc.copy(), world.robot.R_wc.copy()))
+    result = run_task(task, spec, reg, out=out, seed=seed, progress=None, on_tick=watch)
+    world = seen["world"]
+    env = spec.envelope.max_step
+    limit_m = min(env.get(a, np.inf) for a in ("x", "y", "z"))
+    limit_rad = min(env.get(a, np.inf) for a in ("rx", "ry", "rz"))
+    steps_m, steps_rad, above = [], [], 0
+    for (p0, R0), (p1, R1) in zip(poses, poses[1:]):
+        dp = R0.T @ (p1 - p0)                  # in the camera frame, as the envelope is
+        dR = R0.T @ R1
+        angle = float(np.arccos(np.clip((np.trace(dR) - 1) / 2, -1, 1)))
+        steps_m.append(float(np.max(np.abs(dp))))
+        steps_rad.append(angle)
+        above += bool(np.max(np.abs(dp)) > limit_m * (1 + 1e-9) or angle > np.sqrt(3) * limit_rad * (1 + 1e-9))
+    cam = world.cameras["eye"]
+    px, _ = cam.project_ideal(np.array(list(world.points.values())))
+    goal = np.array(world.ground_truth()["goal_pixels"])
+    return EyeInHandRun(seed, result.status, result.reason, result.ticks,
+                        float(np.max(np.linalg.norm(px - goal, axis=1))), world.path_deviation_m(),
+                        max(steps_m, default=0.0), max(steps_rad, default=0.0), above,
+                        float(np.linalg.norm(world.robot.p_wc - world.goal_position)))
+
+
+def table_markdown(runs: list[EyeInHandRun], noise_px: float) -> str:
+    lines = [f"Eye-in-hand (Corke §15.2.2), `{TASK.relative_to(ROOT)}` on `{RIG.relative_to(ROOT)}`, "
+             f"{noise_px:g} px pixel noise", "",
+             "| seed | status | ticks | final error px | path deviation m | largest step m | largest step rad "
+             "| end to goal m | reason |", "|---|---|---|---|---|---|---|---|---|"]
+    for r in runs:
+        reason = r.reason.replace("|", "/")[:90]
+        lines.append(f"| {r.seed} | {r.status} | {r.ticks} | {r.final_error_px:.2f} | {r.path_deviation_m:.3f} "
+                     f"| {r.max_step_m:.4f} | {r.max_step_rad:.4f} | {r.final_distance_m:.4f} | {reason} |")
+    lines += ["", summary_line(runs)]
+    return "\n".join(lines) + "\n"
+
+
+def summary_line(runs: list[EyeInHandRun]) -> str:
+    ok = sum(r.status == "succeeded" for r in runs)
+    return (f"eye_in_hand: converged {ok}/{len(runs)}, worst path deviation "
+            f"{max(r.path_deviation_m for r in runs):.3f} m, largest step {max(r.max_step_m for r in runs):.4f} m / "
+            f"{max(r.max_step_rad for r in runs):.4f} rad, steps above the envelope "
+            f"{sum(r.steps_above_envelope for r in runs)}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    """The eye-in-hand task over seeds with pixel noise (convergence, path, step sizes)."""
+    ap = argparse.ArgumentParser(prog="uibvs study eye_in_hand", description=__doc__.splitlines()[0])
+    ap.add_argument("--seeds", type=int, default=20, help="number of seeds (runs)")
+    ap.add_argument("--first-seed", type=int, default=0)
+    ap.add_argument("--noise", type=float, default=0.3, help="pixel noise std (px)")
+    ap.add_argument("--out", type=Path, default=Path("results/eye_in_hand"))
+    ap.add_argument("--set", action="append", default=[], metavar="[rig.]PATH=VALUE",
+                    help="task parameter or rig value (rig.envelope.max_step.x=0.02)")
+    args = ap.parse_args(argv)
+    try:
+        task_params, rig_overrides = parse_overrides(args.set)
+    except InvalidFile as exc:
+        ap.error(exc.diagnostics[0].message)
+    args.out.mkdir(parents=True, exist_ok=True)
+    runs = []
+    for seed in range(args.first_seed, args.first_seed + args.seeds):
+        t0 = time.perf_counter()
+        run = run_once(seed, args.noise, args.out / "runs", rig_overrides, task_params)
+        runs.append(run)
+        print(f"seed {seed}: {run.status} in {run.ticks} ticks ({time.perf_counter() - t0:.1f} s), path deviation "
+              f"{run.path_deviation_m:.3f} m" + ("" if run.status == "succeeded" else f" — {run.reason}"),
+              file=sys.stderr)
+        (args.out / "table.md").write_text(table_markdown(runs, args.noise))
+        (args.out / "results.yaml").write_text(yaml.safe_dump([asdict(r) for r in runs], sort_keys=False))
+    print(table_markdown(runs, args.noise), end="")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
