@@ -118,7 +118,7 @@ def test_missing_or_corrupt_weight_files_are_clear_errors(tmp_path):
 
 
 def test_short_training_run_lowers_the_loss(fresh):
-    from uibvs_learned.training.train import TrainConfig
+    from uibvs_learned.training.config import TrainConfig
 
     cfg = TrainConfig(coarse_steps=40, fine_steps=40, coarse_batch=8, fine_batch=16, lr=3e-3, warmup_steps=5)
     threads = torch.get_num_threads()
@@ -131,7 +131,9 @@ def test_short_training_run_lowers_the_loss(fresh):
 
 def _short_training(fresh, cfg):
     from uibvs_learned.model import KeypointModel, ModelConfig, NetConfig
-    from uibvs_learned.training.train import Batches, stage_loss, train_stage
+    from uibvs_learned.training.batches import Batches
+    from uibvs_learned.training.loop import train_stage
+    from uibvs_learned.training.losses import stage_loss
 
     torch.manual_seed(0)
     model = KeypointModel(ModelConfig(cfg.keypoints, NetConfig((8, 8, 16, 16), 4), NetConfig((8, 8, 16, 16), 2)))
@@ -189,7 +191,7 @@ def test_pixel_training_settings_follow_the_work_size():
     the shipped models were trained with; at 640x480 the crop jitters double and the windowed reach
     is capped so the head stays well inside the (unchanged) 96 px crop."""
     from uibvs_learned.model import coarse_downsample_for
-    from uibvs_learned.training.train import TrainConfig
+    from uibvs_learned.training.config import TrainConfig
 
     a = TrainConfig().for_work_size((320, 240))
     assert (a.crop_jitter_px, a.recentred_jitter_px, a.window_radius_px, a.window_absent_px, a.crop_border_px) \

@@ -18,7 +18,7 @@ from uibvs_learned import resolve_weights  # noqa: E402
 from uibvs_learned.training.data import KeypointDataset, generate  # noqa: E402
 from uibvs_learned.model import WeightsError, load_weights  # noqa: E402
 from uibvs_learned.plugin import LearnedAxis, LearnedKeypoint  # noqa: E402
-from uibvs_learned.training.train import window_set  # noqa: E402
+from uibvs_learned.training.evaluation import window_set  # noqa: E402
 from uibvs_learned.training.screwcell_scenes import SCREWCELL_INSTANCES  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
