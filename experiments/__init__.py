@@ -9,6 +9,9 @@ imports them.
 
 from pathlib import Path as _Path
 
+from uibvs_bt.rig import parse_overrides as _parse_overrides
+from uibvs_bt.tree.source import InvalidFile as _InvalidFile
+
 REPO_ROOT = _Path(__file__).resolve().parents[1]
 
 
@@ -19,3 +22,12 @@ def repo_relative(path) -> str:
         return str(_Path(path).resolve().relative_to(REPO_ROOT))
     except ValueError:
         return str(path)
+
+
+def parsed_overrides(parser, items: list[str]) -> tuple[dict, dict]:
+    """A study's --set items as (task parameters, rig overrides); a malformed item is the
+    parser's usage error (exit 2), as for every other bad option."""
+    try:
+        return _parse_overrides(items)
+    except _InvalidFile as exc:
+        parser.error(exc.diagnostics[0].message)

@@ -25,12 +25,11 @@ import yaml
 
 from uibvs_bt.record import load_run
 from uibvs_bt.registry import default_registry
-from uibvs_bt.rig import load_rig, parse_overrides
+from uibvs_bt.rig import load_rig
 from uibvs_bt.runner import run_task
-from uibvs_bt.tree.source import InvalidFile
 from uibvs_bt.tree.spec import load_task
 
-from . import REPO_ROOT as ROOT, repo_relative
+from . import REPO_ROOT as ROOT, parsed_overrides, repo_relative
 
 DEFAULT_TASK = ROOT / "tasks" / "dissector_calibration.yaml"
 DEFAULT_RIG = ROOT / "rigs" / "dissector_rendered.yaml"
@@ -201,10 +200,7 @@ def main(argv: list[str] | None = None) -> int:
                     help="task parameter (e.g. tolerance_px=0.5) or rig value "
                          "(e.g. rig.robot.params.image_size=[640,480])")
     args = ap.parse_args(argv)
-    try:
-        task_params, extra = parse_overrides(args.set)
-    except InvalidFile as exc:
-        ap.error(exc.diagnostics[0].message)
+    task_params, extra = parsed_overrides(ap, args.set)
     args.out.mkdir(parents=True, exist_ok=True)
     header = (f"EXP-1: task `{repo_relative(args.task)}`, rig `{repo_relative(args.rig)}`"
               + "".join(f", {k}={v}" for k, v in {**task_params, **{f"rig.{k}": v for k, v in extra.items()}}.items())

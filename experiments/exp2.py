@@ -50,13 +50,12 @@ import yaml
 
 from uibvs_bt.record import load_run
 from uibvs_bt.registry import default_registry
-from uibvs_bt.rig import load_rig, parse_overrides
+from uibvs_bt.rig import load_rig
 from uibvs_bt.runner import run_task
-from uibvs_bt.tree.source import InvalidFile
 from uibvs_bt.tree.spec import load_task, task_rig_file
 from uibvs_sim.models.ur10 import axis_from_angles
 
-from . import REPO_ROOT as ROOT, repo_relative
+from . import REPO_ROOT as ROOT, parsed_overrides, repo_relative
 
 DEFAULT_TASK = ROOT / "tasks" / "screwdriving.yaml"
 IMAGE_RIG = ROOT / "rigs" / "screwcell_rendered.yaml"
@@ -500,10 +499,7 @@ def main(argv: list[str] | None = None) -> int:
         args.runs, args.angles = 1, [90.0]
     if args.runs < 1:
         ap.error("--runs must be >= 1")
-    try:
-        task_params, extra = parse_overrides(args.set)
-    except InvalidFile as exc:
-        ap.error(exc.diagnostics[0].message)
+    task_params, extra = parsed_overrides(ap, args.set)
     if args.replot:
         runs, doc = load_results(args.out / "results.yaml")        # re-evaluated from the run folders
         print(write_outputs(runs, doc["angles_deg"], doc["forms"], args.out, Path(doc["rig"]), doc["rig_choice"],

@@ -22,12 +22,11 @@ import numpy as np
 import yaml
 
 from uibvs_bt.registry import default_registry
-from uibvs_bt.rig import load_rig, parse_overrides
+from uibvs_bt.rig import load_rig
 from uibvs_bt.runner import run_task
-from uibvs_bt.tree.source import InvalidFile
 from uibvs_bt.tree.spec import load_task
 
-from . import REPO_ROOT as ROOT
+from . import REPO_ROOT as ROOT, parsed_overrides
 
 TASK = ROOT / "tasks" / "eye_in_hand.yaml"
 RIG = ROOT / "rigs" / "projective_eye_in_hand.yaml"
@@ -111,10 +110,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--set", action="append", default=[], metavar="[rig.]PATH=VALUE",
                     help="task parameter or rig value (rig.envelope.max_step.x=0.02)")
     args = ap.parse_args(argv)
-    try:
-        task_params, rig_overrides = parse_overrides(args.set)
-    except InvalidFile as exc:
-        ap.error(exc.diagnostics[0].message)
+    task_params, rig_overrides = parsed_overrides(ap, args.set)
     args.out.mkdir(parents=True, exist_ok=True)
     runs = []
     for seed in range(args.first_seed, args.first_seed + args.seeds):

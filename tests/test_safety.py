@@ -18,7 +18,7 @@ from uibvs_bt.registry import default_registry
 from uibvs_bt.rig import build_rig, load_rig
 from uibvs_bt.runner import run_task
 from uibvs_bt.safety import Envelope, EnvelopeRefusal, EnvelopeSpec, guard_robot
-from uibvs_bt.servo import BroydenEstimator, ControllerConfig, ServoLoop, point_features
+from uibvs_bt.servo import BroydenEstimator, ControllerConfig, ServoController, ServoLoop, point_features
 from uibvs_bt.tree.context import Rig, RunContext
 from uibvs_bt.tree.source import InvalidFile
 from uibvs_bt.tree.spec import load_task
@@ -365,3 +365,14 @@ def test_a_detector_that_returns_nan_counts_as_not_found():
     ctx.begin_tick(1)
     d = ctx.detect("d", ("c",))[0]
     assert not d.found and "non-finite" in d.reason
+
+
+def test_the_servo_step_may_be_unlimited_where_the_envelope_bounds_motion():
+    from uibvs_bt.servo import ServoInputError
+    config = ControllerConfig(max_step=[np.inf, np.inf])
+    f = point_features([np.array([[0.0, 0.0]])], names=("c",), points_per_camera=1)
+    step = ServoController(config).step(f, np.array([100.0, 0.0]), np.eye(2))
+    assert np.allclose(step.step, [50.0, 0.0], rtol=1e-4) and not step.clamped    # gain 0.5, damped; no clamp
+    for bad in ([np.nan, 1.0], [0.0, 1.0], [-1.0, 1.0], []):
+        with pytest.raises(ServoInputError, match="max_step"):
+            ControllerConfig(max_step=bad)

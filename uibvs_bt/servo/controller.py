@@ -102,7 +102,9 @@ class ControllerConfig:
     `tolerance` is per feature group (e.g. pixels per camera), a scalar or one per group.
     `point_tolerance` (optional, point features) also requires every image point — each
     consecutive (u, v) pair — to be within it: "every point within X px".
-    `max_step` (robot units per tick, per axis) usually comes from `max_step_from_speed`.
+    `max_step` (robot units per tick, per axis) usually comes from `max_step_from_speed`; an
+    axis may be unlimited (`inf`) where something else bounds the motion, e.g. the rig's safety
+    envelope (`uibvs_bt.safety`).
     """
 
     max_step: np.ndarray
@@ -119,9 +121,11 @@ class ControllerConfig:
     point_tolerance: float | None = None
 
     def __post_init__(self) -> None:
-        self.max_step = as_vector("max_step", self.max_step)
-        if np.any(self.max_step <= 0):
-            raise ServoInputError(f"max_step: every axis needs a step limit > 0, got {self.max_step}")
+        limits = np.atleast_1d(np.asarray(self.max_step, dtype=float))
+        if limits.ndim != 1 or limits.size == 0 or np.any(np.isnan(limits)) or np.any(limits <= 0):
+            raise ServoInputError(f"max_step: every axis needs a step limit > 0 (inf: unlimited), "
+                                  f"got {self.max_step!r}")
+        self.max_step = limits
         tol = np.atleast_1d(np.asarray(self.tolerance, dtype=float))
         if tol.ndim != 1 or not np.all(np.isfinite(tol)) or np.any(tol <= 0):
             raise ServoInputError(f"tolerance: expected positive value(s), got {self.tolerance!r}")
