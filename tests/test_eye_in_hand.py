@@ -91,3 +91,23 @@ def test_the_shipped_task_converges_with_pixel_noise_near_the_straight_path(tmp_
     assert run.path_deviation_m < 1.0
     assert run.steps_above_envelope == 0 and run.max_step_m <= 0.05 + 1e-9
     assert summary_line([run]).startswith("eye_in_hand: converged 1/1")
+
+
+def test_the_servo_driver_drives_any_robot_given_what_moves_time_on():
+    """The core's ServoLoop on the dead-reckoned free camera, stepped by the world's clock."""
+    from uibvs_bt.servo import BroydenEstimator, ServoLoop
+    from uibvs_experiments.driver import run_servo
+    world = eye_in_hand_world(noise_px=0.0)
+    robot = DeadReckoning(world.robot)
+
+    def observe():
+        px = world.project("eye")
+        return point_features([np.array([px[n] for n in ("p1", "p2", "p3", "p4")])], names=("eye",),
+                              points_per_camera=4)
+    loop = ServoLoop(np.array(GOAL_PIXELS).ravel(), BroydenEstimator(),
+                     ControllerConfig(max_step=np.full(6, 1 / 30), tolerance=1.0),
+                     probe_steps=[0.05] * 3 + [0.02] * 3)
+    with pytest.raises(TypeError, match="pass advance="):
+        run_servo(robot, loop, observe)
+    run = run_servo(robot, loop, observe, advance=world.advance, max_ticks=600)
+    assert run.converged and np.linalg.norm(world.robot.p_wc - world.goal_position) < 0.01
