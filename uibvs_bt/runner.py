@@ -114,10 +114,14 @@ class TaskRun:
 
     def __init__(self, task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | str | None,
                  seed: int | None, progress: TextIO | None, max_ticks: int | None,
-                 command_line: list[str] | None, run_dir: Path | None, on_tick, save_frames: bool):
+                 command_line: list[str] | None, run_dir: Path | None, on_tick, save_frames: bool,
+                 on_rig=None, plots: bool = True):
+        self.plots = plots
         seed_source = "given" if seed is not None else "drawn"
         self.seed = int(seed) if seed is not None else draw_seed()
         self.rig, _ = build_rig(rig_spec, registry, self.seed)
+        if on_rig is not None:
+            on_rig(self.rig)             # e.g. a study wrapping cameras, detectors or the robot
         self.robot = robot = self.rig.robot
         self.run_dir = Path(run_dir) if run_dir else new_run_dir(Path(out or "runs"), task.name)
         self.recorder = RunRecorder(self.run_dir, robot.coordinate_names, robot.coordinate_units)
@@ -226,7 +230,7 @@ class TaskRun:
         finally:
             self.bar.close()
             summary = {"ticks": self.tick, "sim_time_s": float(self.rig.clock.now())}
-            self.recorder.finish(status, reason, summary)
+            self.recorder.finish(status, reason, summary, plots=self.plots)
         stored = {k: {"values": v.values, "units": v.units} for k, v in self.ctx.stored.items()}
         return RunResult(status, reason, self.run_dir, self.tick, float(self.rig.clock.now()), stored,
                          self.seed)
@@ -235,12 +239,17 @@ class TaskRun:
 def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | str | None = None,
              seed: int | None = None, progress: TextIO | None = sys.stderr,
              max_ticks: int | None = None, command_line: list[str] | None = None,
-             run_dir: Path | None = None, on_tick=None, save_frames: bool = False) -> RunResult:
+             run_dir: Path | None = None, on_tick=None, save_frames: bool = False,
+             on_rig=None, plots: bool = True) -> RunResult:
     """Run a validated task on a rig and write the run folder (under `out`, default ./runs).
 
     With no `seed` one is drawn (`draw_seed`); either way it is recorded in meta.yaml and
     result.yaml, so `--seed` that value reproduces the run.
     `save_frames` writes the camera frames with that tick's detections drawn into frames/ each
-    time a leaf that looked at the cameras succeeds (e.g. after every detect and servo)."""
+    time a leaf that looked at the cameras succeeds (e.g. after every detect and servo).
+    `on_rig(rig)` is called once the rig is built, before the tree: a study or a test may wrap
+    the rig's cameras, detectors or robot there (fault injection, monitoring); the safety
+    envelope then wraps whatever robot it left. `plots=False` skips the plots (`uibvs report
+    --plots` makes them later), for studies that run many short runs."""
     return TaskRun(task, rig_spec, registry, out, seed, progress, max_ticks, command_line, run_dir,
-                   on_tick, save_frames).run()
+                   on_tick, save_frames, on_rig, plots).run()

@@ -84,7 +84,7 @@ class EnvelopeSpec(BaseModel):
     max_blind_ticks: int = Field(3, ge=0, strict=True, description="commands in a row without a fresh detection")
     max_blind_distance: dict[str, Positive] = Field(
         default_factory=dict, description="how far a blind command may reach from where the features "
-                                          "were last seen, per axis (default: max_blind_ticks frame "
+                                          "were last seen, per axis (default: max_blind_ticks + 1 frame "
                                           "periods of travel at the speed limit)")
 
     def axes_named(self) -> set[str]:
@@ -224,9 +224,9 @@ class GuardedRobot:
                                         f"is not seen: check the cameras and detectors")
         origin = self._seen_at if self._seen_at is not None else r
         reach = env.max_blind_distance
-        if reach is None:
-            reach = max(env.max_blind_ticks, 1) * self.period_s * self.speed_limits()
-        far = np.abs(target - origin) > reach
+        if reach is None:        # the blind commands' travel, plus the one sent while still seeing
+            reach = (env.max_blind_ticks + 1) * self.period_s * self.speed_limits()
+        far = np.abs(target - origin) > reach * (1 + 1e-9)       # exactly at the limit is within
         if np.any(far):
             i = int(np.argmax(far))
             self._refuse("blind_distance",

@@ -15,7 +15,7 @@ from .fit import LineFit, fit_line
 from .jacobian import (ESTIMATORS, BroydenEstimator, CentralDifferenceProbe, JacobianEstimator,
                        LevenbergMarquardtEstimator, RLSEstimator, make_estimator)
 from .loop import LoopTick, Phase, ServoLoop
-from .probe import ProbeStep, ProbeStepper, ProbeWait
+from .probe import ProbeStep, ProbeStepper, ProbeTimeout, ProbeWait
 
 __all__ = [
     "AdaptiveGain", "ControllerConfig", "ControlStep", "Outcome", "ServoController", "damped_pinv",
@@ -23,6 +23,6 @@ __all__ = [
     "concatenate", "distance_feature", "energy_form", "orientation_features", "point_features",
     "signed_form", "wrap_angle", "ESTIMATORS", "BroydenEstimator", "CentralDifferenceProbe",
     "JacobianEstimator", "LevenbergMarquardtEstimator", "RLSEstimator", "make_estimator",
-    "LoopTick", "Phase", "ServoLoop", "ProbeStep", "ProbeStepper", "ProbeWait", "form_angle",
+    "LoopTick", "Phase", "ServoLoop", "ProbeStep", "ProbeStepper", "ProbeTimeout", "ProbeWait", "form_angle",
     "form_magnitude", "LineFit", "fit_line",
 ]

@@ -13,8 +13,18 @@ import enum
 
 import numpy as np
 
+from .errors import ProbeError
 from .features import Features
 from .jacobian import CentralDifferenceProbe
+
+
+class ProbeTimeout(ProbeError):
+    """The robot did not come to rest at a probe pose in time (stuck, lagging, or never settling)."""
+
+    def __init__(self, frames: int):
+        RuntimeError.__init__(self, f"the robot did not settle at probe pose within {frames} frames; "
+                                    f"check that it can reach the pose and reports is_settled()")
+        self.axis, self.feature_change, self.required = -1, float("nan"), float("nan")
 
 
 class ProbeWait(enum.Enum):
@@ -42,9 +52,11 @@ class ProbeStepper:
     """
 
     def __init__(self, r0, steps, min_feature_change: float = 1.0, settle_ticks: int = 1,
-                 lost_ticks: int = 0, f0=None, max_growth: float = 8.0):
+                 lost_ticks: int = 0, f0=None, max_growth: float = 8.0, max_wait: int = 300):
         self.probe = CentralDifferenceProbe(r0, steps, min_feature_change, f0, max_growth)
         self.settle_ticks = settle_ticks
+        self.max_wait = max_wait         # frames a probe move may take before ProbeTimeout
+        self._moving = 0
         self.lost_ticks = lost_ticks
         self._wait = 0
         self._missed = 0                 # frames the features were missing at this pose
@@ -66,9 +78,13 @@ class ProbeStepper:
         return self.probe.next_target()
 
     def wait(self, settled: bool) -> ProbeWait | None:
-        """None when this frame's features should be recorded, else why not yet."""
+        """None when this frame's features should be recorded, else why not yet; raises
+        ProbeTimeout after `max_wait` frames at one pose without settling."""
         if not settled:
             self._wait = 0
+            self._moving += 1
+            if self._moving > self.max_wait:
+                raise ProbeTimeout(self.max_wait)
             return ProbeWait.MOVING
         if self._wait < self.settle_ticks:
             self._wait += 1
@@ -88,7 +104,7 @@ class ProbeStepper:
             if not self.probe.can_do_without():
                 return ProbeStep.LOST
             self.probe.record_unseen(r)
-        self._wait = self._missed = 0
+        self._wait = self._missed = self._moving = 0
         return ProbeStep.DONE if self.probe.done else ProbeStep.NEXT
 
     def jacobian(self) -> np.ndarray:

@@ -63,7 +63,10 @@ class InitJacobian(AxesLeaf):
         robot = self.ctx.robot
         if self._refused:
             return self.fail(self._refused)
-        waiting = self._probe.wait(robot.is_settled())
+        try:
+            waiting = self._probe.wait(robot.is_settled())
+        except ProbeError as exc:               # ProbeTimeout: the robot never settled
+            return self.fail(str(exc))
         if waiting is ProbeWait.MOVING:
             return self.running("probing: moving")
         if waiting is ProbeWait.SETTLING:

@@ -27,6 +27,7 @@ class FeatureSource:
         self.ctx, self.tool, self.cameras, self.kind, self.form = ctx, tool, cameras, kind, form
         self.goal_obj = goal
         self.goal_points = goal_points
+        self._n: int | None = None           # points per camera the tool detector gives
         if kind == "orientation" and goal is not None:
             missing = [c for c in cameras if goal.angles.get(c) is None]
             if missing:
@@ -41,12 +42,23 @@ class FeatureSource:
     def _features(self, dets) -> Features:
         if self.kind == "point":
             pts = [d.points if d.found else None for d in dets]
-            n = next((p.shape[0] for p in pts if p is not None), 1)
+            n = next((p.shape[0] for p in pts if p is not None), None) or self._points_per_camera()
+            self._n = n
             return point_features(pts, names=self.cameras, points_per_camera=n)
         goal_angles = [[self.goal_obj.angles[c]] for c in self.cameras] if self.goal_obj else \
             [[0.0] for _ in self.cameras]
         angles = [[d.angle] if d.found and d.angle is not None else None for d in dets]
         return orientation_features(angles, goal_angles, form=self.form, names=self.cameras)
+
+    def _points_per_camera(self) -> int:
+        """How many points a camera that saw nothing would have given: as many as last time,
+        else as many as the goal has, else one."""
+        if self._n is not None:
+            return self._n
+        if self.goal_obj is not None and self.cameras[0] in self.goal_obj.points:
+            p = np.atleast_2d(self.goal_obj.points[self.cameras[0]])
+            return len(self.goal_points) if self.goal_points is not None else p.shape[0]
+        return 1
 
     def goal_vector(self, size: int) -> np.ndarray:
         if self.kind == "orientation":
