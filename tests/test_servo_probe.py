@@ -100,3 +100,12 @@ def test_form_angle_inverts_form_magnitude(form):
     assert form_angle(form_magnitude(angle, form), form) == pytest.approx(angle)
     assert form_magnitude(angle, "signed") == angle
     assert form_magnitude(angle, "energy") == pytest.approx(1 - np.cos(angle))
+
+
+def test_a_probe_move_that_never_settles_times_out_instead_of_waiting_forever():
+    from uibvs_bt.servo import ProbeTimeout
+    stepper = ProbeStepper([0.0], steps=1.0, settle_ticks=0, max_wait=5)
+    for _ in range(5):
+        assert stepper.wait(settled=False) is ProbeWait.MOVING
+    with pytest.raises(ProbeTimeout, match="did not settle at probe pose within 5 frames"):
+        stepper.wait(settled=False)
