@@ -54,7 +54,8 @@ RIGS = {
     "eye_in_hand": dict(
         rig=ROOT / "rigs" / "projective_eye_in_hand.yaml",
         goal="image_goal: {output: \"{goal}\", points: {eye: [[300, 300], [300, 700], [700, 700], [700, 300]]}}",
-        servo=dict(tool="square", extra=", probe_step: [0.05, 0.05, 0.05, 0.02, 0.02, 0.02], tolerance_px: 1.0"),
+        servo=dict(tool="square", extra=", probe_step: [0.05, 0.05, 0.05, 0.02, 0.02, 0.02], tolerance_px: 1.0, "
+                                          "rest_frames: 5"),
         envelope={},                        # the rig's own: 0.05 m / 0.05 rad a frame
         bump_mm=20.0),
 }

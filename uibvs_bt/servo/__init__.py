@@ -15,6 +15,7 @@ from .fit import LineFit, fit_line
 from .jacobian import (ESTIMATORS, BroydenEstimator, CentralDifferenceProbe, JacobianEstimator,
                        LevenbergMarquardtEstimator, RLSEstimator, make_estimator)
 from .loop import LoopTick, Phase, ServoLoop
+from .noise import FeatureNoise, NoiseAware, OutlierGate
 from .probe import ProbeStep, ProbeStepper, ProbeTimeout, ProbeWait
 
 __all__ = [
@@ -24,5 +25,5 @@ __all__ = [
     "signed_form", "wrap_angle", "ESTIMATORS", "BroydenEstimator", "CentralDifferenceProbe",
     "JacobianEstimator", "LevenbergMarquardtEstimator", "RLSEstimator", "make_estimator",
     "LoopTick", "Phase", "ServoLoop", "ProbeStep", "ProbeStepper", "ProbeTimeout", "ProbeWait", "form_angle",
-    "form_magnitude", "LineFit", "fit_line",
+    "form_magnitude", "LineFit", "fit_line", "FeatureNoise", "NoiseAware", "OutlierGate",
 ]

@@ -44,6 +44,10 @@ class Features:
         """True when every camera saw its feature."""
         return not self.missing
 
+    def without_values(self) -> "Features":
+        """The same layout with nothing seen (e.g. a frame judged an outlier)."""
+        return Features(np.full(self.size, np.nan), self.group_sizes, self.group_names, self.group_names)
+
     def group_slices(self) -> list[slice]:
         edges = np.cumsum((0,) + self.group_sizes)
         return [slice(int(a), int(b)) for a, b in zip(edges[:-1], edges[1:])]

@@ -33,7 +33,8 @@ class CentralDifferenceProbe:
     the steps actually used.
     """
 
-    def __init__(self, r0, steps, min_feature_change: float = 1.0, f0=None, max_growth: float = 8.0):
+    def __init__(self, r0, steps, min_feature_change: float = 1.0, f0=None, max_growth: float = 8.0,
+                 noise=None, min_snr: float = 0.0):
         self.r0 = as_vector("r0", r0)
         m = self.r0.shape[0]
         steps_arr = np.broadcast_to(np.asarray(steps, dtype=float), (m,)).copy() \
@@ -51,6 +52,7 @@ class CentralDifferenceProbe:
                          for j, h in enumerate(self.steps) for s in (+1.0, -1.0)]
         self._records: list[tuple[np.ndarray, np.ndarray | None]] = []
         self.regrown: list[int] = []         # axes probed again with a larger step, in order
+        self.noise, self.min_snr = noise, float(min_snr)     # a FeatureNoise: also k·σ per feature
 
     @property
     def m(self) -> int:
@@ -100,6 +102,17 @@ class CentralDifferenceProbe:
         self._records.append((as_vector("r_measured", r_measured, self.m), None))
         self._grow_if_too_small()
 
+    def _too_small(self, df: np.ndarray) -> bool:
+        """Too small a change: its norm below min_feature_change or, with a noise model, no
+        feature changed by min_snr noise units."""
+        if float(np.sqrt(df @ df)) < self.min_feature_change:
+            return True
+        return self.noise is not None and self.min_snr > 0 and float(np.max(self.noise.snr(df))) < self.min_snr
+
+    def _axis_df(self, j: int) -> np.ndarray:
+        (_, f_plus), (_, f_minus) = self._records[2 * j], self._records[2 * j + 1]
+        return (self.f0 if f_plus is None else f_plus) - (self.f0 if f_minus is None else f_minus)
+
     def _axis_change(self, j: int) -> tuple[float, float, bool]:
         """(feature change, measured displacement, one-sided) of axis j's recorded pair."""
         (r_plus, f_plus), (r_minus, f_minus) = self._records[2 * j], self._records[2 * j + 1]
@@ -118,7 +131,7 @@ class CentralDifferenceProbe:
             return
         j = n // 2 - 1
         change, dr, one_sided = self._axis_change(j)
-        if change >= self.min_feature_change or abs(dr) < 0.1 * self.steps[j]:
+        if not self._too_small(self._axis_df(j)) or abs(dr) < 0.1 * self.steps[j]:
             return                        # fine, or a robot that stopped short: growing won't help
         grown = min(2.0 * self.steps[j], self.max_growth * self._first_steps[j])
         if grown <= self.steps[j]:
@@ -142,10 +155,14 @@ class CentralDifferenceProbe:
                 requested = (1.0 if one_sided else 2.0) * self.steps[j]
                 raise ProbeError(j, change, self.min_feature_change,
                                  f"robot moved only {dr:.4g} of the requested {requested:.4g}")
-            if change < self.min_feature_change:
+            if self._too_small(self._axis_df(j)):
                 grown = self.steps[j] / self._first_steps[j]
-                raise ProbeError(j, change, self.min_feature_change,
-                                 f"with the step grown {grown:g}x to {self.steps[j]:.4g}" if grown > 1 else "")
+                detail = f"with the step grown {grown:g}x to {self.steps[j]:.4g}" if grown > 1 else ""
+                if change >= self.min_feature_change:          # it was the noise test
+                    snr = float(np.max(self.noise.snr(self._axis_df(j))))
+                    detail = (f"no feature changed by {self.min_snr:g} noise units (best {snr:.3g}); "
+                              + detail).rstrip("; ")
+                raise ProbeError(j, change, self.min_feature_change, detail)
             (r_plus, f_plus), (r_minus, f_minus) = self._records[2 * j], self._records[2 * j + 1]
             if f_plus is None:
                 r_plus, f_plus = self.r0, self.f0

@@ -15,12 +15,14 @@ from .controller import ControlStep, ControllerConfig, Outcome, ServoController
 from .errors import ServoInputError, as_vector
 from .features import Features
 from .jacobian import JacobianEstimator
-from .probe import ProbeStep, ProbeStepper
+from .noise import FeatureNoise, NoiseAware, OutlierGate
+from .probe import ProbeStep, ProbeStepper, ProbeTimeout
 
 
 class Phase(enum.Enum):
     """Where the loop is: probing J, servoing with it, or finished."""
 
+    RESTING = "resting"      # noise-aware: the features at rest, to measure their noise
     PROBING = "probing"      # central-difference moves to (re-)initialise J
     SERVOING = "servoing"
     DONE = "done"
@@ -49,11 +51,18 @@ class ServoLoop:
     are incomplete (at most the controller's `lost_ticks` in a row) repeats the last servo step
     instead of stopping: a feature that vanishes while passing an occluder's edge comes back,
     whereas a robot frozen where a camera cannot see the feature stays blind.
+
+    With `noise_aware` (a `NoiseAware`), the loop first watches the features at rest for a few
+    frames and measures their noise σ per feature; then probe steps must change some feature by
+    k·σ (grown until they do), moves predicted to change the features by less than a few σ do not
+    update J, and a frame whose prediction error stands out (an outlier jump) is treated as a
+    missed frame. `noise` holds the measurement (None without `noise_aware`).
     """
 
     def __init__(self, goal, estimator: JacobianEstimator, config: ControllerConfig,
                  probe_steps, min_feature_change: float = 1.0, max_reinits: int = 2,
-                 J0=None, probe_settle_ticks: int = 1, coast_when_lost: bool = False):
+                 J0=None, probe_settle_ticks: int = 1, coast_when_lost: bool = False,
+                 noise_aware: NoiseAware | None = None):
         self.goal = as_vector("goal", goal)
         self.estimator = estimator
         self.controller = ServoController(config)
@@ -75,11 +84,17 @@ class ServoLoop:
         self._prev: tuple[np.ndarray, np.ndarray] | None = None
         self.coast_when_lost = bool(coast_when_lost)
         self._last_step: np.ndarray | None = None
+        self.noise_aware = noise_aware
+        self.noise: FeatureNoise | None = None
+        self._rest: list[np.ndarray] = []
+        self._gate: OutlierGate | None = None
         if J0 is not None:
             self.estimator.reset(J0, self.probe_steps)
             self.phase = Phase.SERVOING
         else:
             self.phase = Phase.PROBING
+        if noise_aware is not None:
+            self.phase = Phase.RESTING
         self.last: LoopTick | None = None
 
     @property
@@ -104,16 +119,46 @@ class ServoLoop:
         if features.size != self.goal.shape[0]:
             raise ServoInputError(f"features: expected {self.goal.shape[0]} values to match the "
                                   f"goal, got {features.size}")
+        if self.phase is Phase.RESTING:
+            return self._finish(self._rest_tick(r, features, settled))
         if self.phase is Phase.PROBING:
             return self._finish(self._probe_tick(r, features, settled))
         return self._finish(self._servo_tick(r, features))
+
+    # -- resting (noise-aware) ---------------------------------------------------------------
+    def _rest_tick(self, r: np.ndarray, features: Features, settled: bool) -> LoopTick:
+        cfg = self.noise_aware
+        self._rest_ticks = getattr(self, "_rest_ticks", 0) + 1
+        if self._rest_ticks > cfg.rest_frames + 300:
+            raise ProbeTimeout(300)
+        if settled and features.complete:
+            self._rest.append(features.values.copy())
+        elif not features.complete:
+            self._rest_missed = getattr(self, "_rest_missed", 0) + 1
+            if self._rest_missed > self.controller.config.lost_ticks:
+                return LoopTick(Outcome.LOST, Phase.RESTING, None, None, self.reinits,
+                                f"feature not seen at rest by {', '.join(features.missing)}")
+        if len(self._rest) < cfg.rest_frames:
+            return LoopTick(Outcome.RUNNING, Phase.RESTING, None, None, self.reinits,
+                            f"measuring the feature noise ({len(self._rest)}/{cfg.rest_frames})")
+        self.noise = FeatureNoise(np.array(self._rest), cfg.floor)
+        self._gate = OutlierGate(self.noise, cfg.outlier_snr)
+        if self.estimator.initialised:                  # started from a given J: servo on
+            self.phase = Phase.SERVOING
+            return self._servo_tick(r, features)
+        self.phase = Phase.PROBING
+        return self._probe_tick(r, features, settled)
 
     # -- probing ---------------------------------------------------------------------------
     def _probe_tick(self, r: np.ndarray, features: Features, settled: bool) -> LoopTick:
         if self._probe is None:
             f0 = features.values if features.complete else None
+            if self.noise is not None and f0 is not None and not self.reinits:
+                f0 = self.noise.mean                     # the rest frames' mean: less noisy
+            snr = self.noise_aware.probe_snr if self.noise_aware is not None else 0.0
             self._probe = ProbeStepper(r, self.probe_steps, self.min_feature_change,
-                                       self.probe_settle_ticks, self.controller.config.lost_ticks, f0)
+                                       self.probe_settle_ticks, self.controller.config.lost_ticks, f0,
+                                       noise=self.noise, min_snr=snr)
             self._return_to = None
             return self._probing("probe move 1", self._probe.next_target())
         if self._probe.wait(settled) is not None:
@@ -137,6 +182,20 @@ class ServoLoop:
             return self._probing("probe done: back to where the features were seen", self._return_to.copy())
         return self._start_servoing(r, features)
 
+    def _is_outlier(self, r: np.ndarray, features: Features) -> bool:
+        """Noise-aware: this frame's features jumped away from what the last move predicts."""
+        if self._gate is None or self._prev is None or not self.estimator.initialised:
+            return False
+        predicted = self.estimator.J @ (r - self._prev[0])
+        return self._gate.is_outlier(features.values - self._prev[1] - predicted)
+
+    def _informative(self, dr: np.ndarray) -> bool:
+        """Noise-aware: the move is predicted to change some feature by a few σ (else it would
+        update J with mostly noise). Always True without a noise model."""
+        if self.noise is None or not self.estimator.initialised:
+            return True
+        return bool(np.max(self.noise.snr(self.estimator.J @ dr)) >= self.noise_aware.update_snr)
+
     def _probing(self, reason: str, target: np.ndarray | None = None) -> LoopTick:
         return LoopTick(Outcome.RUNNING, Phase.PROBING, target, None, self.reinits, reason)
 
@@ -149,8 +208,12 @@ class ServoLoop:
 
     # -- servoing --------------------------------------------------------------------------
     def _servo_tick(self, r: np.ndarray, features: Features) -> LoopTick:
+        outlier = features.complete and self._is_outlier(r, features)
+        if outlier:
+            features = features.without_values()
         if features.complete:
-            if self._prev is not None:              # (across a gap of lost ticks too: still a secant)
+            if self._prev is not None and self._informative(r - self._prev[0]):
+                # (across a gap of lost ticks too: still a secant)
                 self.estimator.update(r - self._prev[0], features.values - self._prev[1])
             self._prev = (r, features.values)
         step = self.controller.step(features, self.goal, self.estimator.J)
@@ -170,7 +233,8 @@ class ServoLoop:
             target = r + self._last_step
         reason = "" if outcome is Outcome.RUNNING else outcome.value
         if not features.complete:
-            reason = f"feature not seen by {', '.join(features.missing)}"
+            reason = (f"outlier frame (prediction error > {self.noise_aware.outlier_snr:g} σ): treated as missed"
+                      if outlier else f"feature not seen by {', '.join(features.missing)}")
             if target is not None:
                 reason += " (coasting)"
         return LoopTick(outcome, Phase.SERVOING, target, step.group_errors, self.reinits,

@@ -52,8 +52,9 @@ class ProbeStepper:
     """
 
     def __init__(self, r0, steps, min_feature_change: float = 1.0, settle_ticks: int = 1,
-                 lost_ticks: int = 0, f0=None, max_growth: float = 8.0, max_wait: int = 300):
-        self.probe = CentralDifferenceProbe(r0, steps, min_feature_change, f0, max_growth)
+                 lost_ticks: int = 0, f0=None, max_growth: float = 8.0, max_wait: int = 300,
+                 noise=None, min_snr: float = 0.0):
+        self.probe = CentralDifferenceProbe(r0, steps, min_feature_change, f0, max_growth, noise, min_snr)
         self.settle_ticks = settle_ticks
         self.max_wait = max_wait         # frames a probe move may take before ProbeTimeout
         self._moving = 0

@@ -9,9 +9,9 @@ from typing import Literal, Optional
 
 import numpy as np
 from py_trees.common import Status
-from pydantic import Field
+from pydantic import Field, field_validator
 
-from ...servo import ControllerConfig, ServoLoop, form_angle, form_magnitude, make_estimator
+from ...servo import ControllerConfig, NoiseAware, ServoLoop, form_angle, form_magnitude, make_estimator
 from ..context import Goal, JacobianEstimate
 from ..ports import In, OptionalInOut, OptionalRole
 from .base import AxesLeaf, LeafError, ServoParams, probe_steps, servo_speed
@@ -43,6 +43,21 @@ class ImageServo(AxesLeaf):
             None, description="re-detect the goal with this detector while servoing, so the goal "
                               "follows a camera that was moved (default: the goal key stays fixed)")
         redetect_every: int = Field(1, ge=1, description="ticks between goal re-detections")
+        rest_frames: int = Field(0, ge=0, description="noise-aware servoing: watch the tool this many frames "
+                                                      "at rest first and measure its noise σ (0: off; >= 2)")
+        probe_snr: float = Field(10.0, ge=0, allow_inf_nan=False,
+                                 description="noise-aware: a probe axis must change some feature by this "
+                                             "many σ (its step is grown until it does)")
+        outlier_snr: float = Field(12.0, gt=0, allow_inf_nan=False,
+                                   description="noise-aware: a frame whose prediction error exceeds this "
+                                               "many σ is a missed frame, not an update")
+
+        @field_validator("rest_frames")
+        @classmethod
+        def _two_or_none(cls, v):
+            if v == 1:
+                raise ValueError("rest_frames: 0 (off) or at least 2 (one frame has no spread)")
+            return v
 
     def tolerance(self) -> float:
         return self.params.tolerance_px
@@ -84,9 +99,11 @@ class ImageServo(AxesLeaf):
                                   max_ticks=p.max_ticks, lost_ticks=p.lost_ticks,
                                   point_tolerance=self.point_tolerance())
         estimator = make_estimator(p.estimator, min_feature_step=self.min_feature_step())
+        noise = NoiseAware(rest_frames=p.rest_frames, probe_snr=p.probe_snr,
+                           outlier_snr=p.outlier_snr) if p.rest_frames else None
         self._loop = ServoLoop(goal_vec, estimator, config, probe_steps=steps,
                                min_feature_change=self.min_feature_change(), max_reinits=p.max_reinits,
-                               J0=J0, coast_when_lost=p.coast_when_lost)
+                               J0=J0, coast_when_lost=p.coast_when_lost, noise_aware=noise)
         self._drive = ServoDrive(self, self._loop, self._source, self._axes, self.report_error,
                                  track_goal=self._track_goal)
 
