@@ -29,6 +29,17 @@ def _seed_arg(text: str) -> int:
     return seed
 
 
+def _positive_int(text: str) -> int:
+    """--max-ticks: a whole number >= 1."""
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {n}")
+    return n
+
+
 def _rig_path(args, task_file: Path) -> Path | None:
     if getattr(args, "rig", None):
         return Path(args.rig)
@@ -50,6 +61,9 @@ def cmd_run(args) -> int:
     _registry_problems(reg)
     task_file = Path(args.task)
     try:
+        if Path(args.out).exists() and not Path(args.out).is_dir():
+            raise InvalidFile([Diagnostic(None, f"--out {args.out}: exists and is not a folder",
+                                          hint="name a folder (it is created if missing)")])
         task_sets, rig_sets = parse_overrides(args.set or [])
         rig_file = _rig_path(args, task_file)
         if rig_file is None:
@@ -201,7 +215,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", default="runs", help="folder for run folders (default: ./runs)")
     p.add_argument("--seed", type=_seed_arg, default=None,
                    help="seed for simulated rigs (default: one is drawn; meta.yaml and the summary say which)")
-    p.add_argument("--max-ticks", type=int, default=None, help="stop (robot halted) after N ticks")
+    p.add_argument("--max-ticks", type=_positive_int, default=None, help="stop (robot halted) after N ticks")
     p.add_argument("--quiet", action="store_true", help="no live progress line")
     p.add_argument("--save-frames", action="store_true",
                    help="write camera frames with detections drawn to RUN/frames/ when leaves finish")

@@ -87,7 +87,12 @@ def parse_overrides(items: list[str]) -> tuple[dict, dict]:
         if "=" not in item:
             raise InvalidFile([Diagnostic(None, f"--set {item!r}: expected KEY=VALUE")])
         key, value = item.split("=", 1)
-        parsed = yaml.safe_load(value) if value else ""
+        try:
+            parsed = yaml.safe_load(value) if value else ""
+        except yaml.YAMLError as exc:       # malformed, or a tag such as !!python/object
+            problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+            raise InvalidFile([Diagnostic(None, f"--set {item!r}: the value is not plain YAML ({problem})",
+                                          hint="quote strings; lists as [1, 2]; no !!tags")]) from None
         if key.startswith("rig."):
             rig[key[4:]] = parsed
         else:

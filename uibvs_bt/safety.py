@@ -22,31 +22,14 @@ from dataclasses import dataclass, field
 from typing import Annotated, Callable, Optional
 
 import numpy as np
-from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
 from .interfaces import Robot, Spinner, UnitConversions
+from .numbers import Finite, Positive
 
 
 class EnvelopeRefusal(RuntimeError):
     """A command was refused by the safety envelope; the robot has been stopped."""
-
-
-def _not_bool(value):
-    # YAML reads `yes`/`on` as True, which pydantic would take for 1.0; a limit must be a number.
-    # (Strings such as "1e5", which PyYAML leaves unparsed, are still read as numbers.)
-    if isinstance(value, bool):
-        raise ValueError(f"expected a number, got {value!r}")
-    return value
-
-
-Finite = Annotated[float, BeforeValidator(_not_bool), Field(allow_inf_nan=False)]
-def _positive(value: float) -> float:
-    if not value > 0:
-        raise ValueError(f"must be > 0, got {value}")
-    return value
-
-
-Positive = Annotated[Finite, AfterValidator(_positive)]
 
 
 def _ordered(limits: tuple[float, float]) -> tuple[float, float]:

@@ -75,9 +75,10 @@ def OptionalRoles(kind: str):
 
 
 class LeafParams(BaseModel):
-    """Base of every leaf's parameters: unknown parameters are errors, not silently ignored."""
+    """Base of every leaf's parameters: unknown parameters are errors, not silently ignored, and
+    no number may be infinite or NaN (`.inf`, `1e309`): a tolerance or a step must be a value."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
 
 def ports_of(model: type[BaseModel]) -> dict[str, Port]:

@@ -186,6 +186,9 @@ def annotation_label(ann) -> str:
     """A type annotation as users read it, e.g. "float | list[float] | None"."""
     args = typing.get_args(ann)
     origin = typing.get_origin(ann)
+    if origin is typing.Annotated:            # e.g. uibvs_bt.numbers.Positive: "float > 0"
+        positive = any(getattr(getattr(m, "func", None), "__name__", "") == "_positive" for m in args[1:])
+        return annotation_label(args[0]) + (" > 0" if positive else "")
     if origin is typing.Union or isinstance(ann, types.UnionType):
         return " | ".join("None" if a is type(None) else annotation_label(a) for a in args)
     if origin is typing.Literal:

@@ -14,10 +14,11 @@ import py_trees
 from py_trees.common import Status
 from pydantic import Field
 
+from ...numbers import Positive
 from ..context import RunContext
 from ..ports import LeafParams, OptionalRoles, Role, key_name
 
-Step = Union[float, list[float]]
+Step = Union[Positive, list[Positive]]     # one value for every axis, or one per axis
 
 
 class LeafError(Exception):

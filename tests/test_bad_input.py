@@ -1,0 +1,41 @@
+"""Bad command lines and parameter values answered up front (exit 2, a located message), never
+with a traceback or only once the robot is moving."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from uibvs_bt.cli import main
+
+ROOT = Path(__file__).resolve().parents[1]
+TASK = str(ROOT / "tasks" / "calibrate_points.yaml")
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--set", "speed=[8000"], "--set 'speed=[8000': the value is not plain YAML"),
+    (["--set", "x=!!python/object/apply:os.system ['true']"], "the value is not plain YAML"),
+    (["--set", "speed=-8000"], "must be > 0, got -8000"),
+    (["--set", "speed=yes"], "expected a number, got True"),
+    (["--set", "tolerance_px=.inf"], "finite number"),
+    (["--set", "tolerance_px=1e309"], "finite number"),
+])
+def test_bad_values_are_refused_before_anything_moves(capsys, tmp_path, args, message):
+    assert main(["run", TASK, "--quiet", "--out", str(tmp_path), *args]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+    assert not any(tmp_path.iterdir())                  # no run folder: nothing ran
+
+
+@pytest.mark.parametrize("ticks", ["-5", "0", "x"])
+def test_a_tick_budget_must_be_a_positive_whole_number(capsys, ticks):
+    with pytest.raises(SystemExit) as exc:
+        main(["run", TASK, "--max-ticks", ticks])
+    assert exc.value.code == 2 and "expected a whole number >= 1" in capsys.readouterr().err
+
+
+def test_out_naming_an_existing_file_is_refused(capsys, tmp_path):
+    f = tmp_path / "a_file"
+    f.write_text("x")
+    assert main(["run", TASK, "--quiet", "--out", str(f)]) == 2
+    assert "exists and is not a folder" in capsys.readouterr().err
