@@ -39,3 +39,29 @@ def test_out_naming_an_existing_file_is_refused(capsys, tmp_path):
     f.write_text("x")
     assert main(["run", TASK, "--quiet", "--out", str(f)]) == 2
     assert "exists and is not a folder" in capsys.readouterr().err
+
+
+LAUGHS = "task: x\nparams:\n  a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n" + "".join(
+    f"  {c}: &{c} [{', '.join(['*' + p] * 9)}]\n" for p, c in zip("abcdefg", "bcdefgh")) + \
+    "tree: {wait: {seconds: 1}}\n"
+
+
+@pytest.mark.parametrize("content, message", [
+    (b"task: x\ntree: {wait: {seconds: 1}}\n# caf\xe9\n", ":3:1: error: the file is not UTF-8 text"),
+    (b"task: x\x00\n", "this is a binary file"),
+    (("task: x\ntree: " + "[" * 10000 + "]" * 10000 + "\n").encode(), "nested too deeply"),
+    (LAUGHS.encode(), "aliases expand to more than 10000 nodes"),
+])
+def test_files_that_are_no_task_are_located_errors_not_tracebacks(capsys, tmp_path, content, message):
+    task = tmp_path / "task.yaml"
+    task.write_bytes(content)
+    for command in (["validate", str(task), "--rig", str(ROOT / "rigs" / "projective_stage.yaml")],
+                    ["run", str(task), "--quiet", "--out", str(tmp_path / "runs")]):
+        assert main(command) == 2
+        err = capsys.readouterr()
+        assert message in err.out + err.err and "Traceback" not in err.err
+
+
+def test_an_endless_file_is_not_read_to_the_end(capsys):
+    assert main(["run", "/dev/zero", "--quiet"]) == 2
+    assert "larger than 8 MB" in capsys.readouterr().err

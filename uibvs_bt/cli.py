@@ -14,7 +14,7 @@ from .rig import load_rig, parse_overrides
 from .runner import EXIT_INVALID, EXIT_OK, run_task
 from .tree.build import render_dot, render_text
 from .tree.schema import plugins_markdown, task_schema
-from .tree.source import Diagnostic, InvalidFile
+from .tree.source import Diagnostic, InvalidFile, load_yaml_file
 from .tree.spec import load_task, task_rig_file
 
 
@@ -67,6 +67,9 @@ def cmd_run(args) -> int:
         task_sets, rig_sets = parse_overrides(args.set or [])
         rig_file = _rig_path(args, task_file)
         if rig_file is None:
+            _, unreadable = load_yaml_file(task_file)     # a broken task says so, not "no rig"
+            if unreadable:
+                raise InvalidFile(unreadable)
             raise InvalidFile([Diagnostic(None, f"{task_file}: no rig given",
                                           hint="pass --rig RIG or name one in the task with 'rig:'")])
         rig = load_rig(rig_file, reg, rig_sets)

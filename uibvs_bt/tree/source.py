@@ -80,12 +80,49 @@ def _mark(file: str, m) -> Mark:
     return Mark(file, m.line + 1, m.column + 1)
 
 
-def _convert(node: yaml.Node, file: str, diags: list[Diagnostic]) -> Any:
+# Limits on what a task or rig file may be: far above any real one, low enough that a hostile or
+# broken file (an alias bomb, /dev/zero, 10 000 nested lists) is an error, not a hang.
+MAX_FILE_BYTES = 8 * 1024 * 1024
+MAX_NODES = 1_000_000          # YAML nodes in all
+MAX_ALIAS_NODES = 10_000       # nodes reached again through aliases (`*name`)
+MAX_DEPTH = 200                # nesting of mappings and lists
+
+
+class _TooLarge(Exception):
+    pass
+
+
+class _Budget:
+    """Counts nodes as they are converted, so an alias bomb stops at MAX_NODES, not at memory."""
+
+    def __init__(self) -> None:
+        self.nodes = 0
+        self.seen: set[int] = set()
+        self.aliased = 0
+
+    def take(self, node: yaml.Node, depth: int) -> None:
+        self.nodes += 1
+        if id(node) in self.seen:
+            self.aliased += 1
+            if self.aliased > MAX_ALIAS_NODES:
+                raise _TooLarge(f"aliases expand to more than {MAX_ALIAS_NODES} nodes (an alias bomb?)")
+        else:
+            self.seen.add(id(node))
+        if self.nodes > MAX_NODES:
+            raise _TooLarge(f"more than {MAX_NODES} YAML nodes, far more than any task")
+        if depth > MAX_DEPTH:
+            raise _TooLarge(f"nested more than {MAX_DEPTH} levels deep")
+
+
+def _convert(node: yaml.Node, file: str, diags: list[Diagnostic], budget: _Budget | None = None,
+             depth: int = 0) -> Any:
+    budget = budget or _Budget()
+    budget.take(node, depth)
     if isinstance(node, yaml.MappingNode):
         out = LDict()
         out.mark, out.key_marks, out.value_marks = _mark(file, node.start_mark), {}, {}
         for key_node, value_node in node.value:
-            key = _convert(key_node, file, diags)
+            key = _convert(key_node, file, diags, budget, depth + 1)
             if not isinstance(key, (str, int, float, bool)) or key is None:
                 diags.append(Diagnostic(_mark(file, key_node.start_mark), "mapping keys must be plain scalars",
                                         found=repr(key)))
@@ -94,12 +131,12 @@ def _convert(node: yaml.Node, file: str, diags: list[Diagnostic]) -> Any:
                 diags.append(Diagnostic(_mark(file, key_node.start_mark), f"duplicate key {key!r}",
                                         hint=f"first written at {out.key_marks[key]}"))
                 continue
-            out[key] = _convert(value_node, file, diags)
+            out[key] = _convert(value_node, file, diags, budget, depth + 1)
             out.key_marks[key] = _mark(file, key_node.start_mark)
             out.value_marks[key] = _mark(file, value_node.start_mark)
         return out
     if isinstance(node, yaml.SequenceNode):
-        out = LList(_convert(n, file, diags) for n in node.value)
+        out = LList(_convert(n, file, diags, budget, depth + 1) for n in node.value)
         out.mark = _mark(file, node.start_mark)
         out.item_marks = [_mark(file, n.start_mark) for n in node.value]
         return out
@@ -123,6 +160,9 @@ def parse_yaml(text: str, file: str) -> tuple[Any, list[Diagnostic]]:
     diags: list[Diagnostic] = []
     try:
         node = yaml.compose(text, Loader=yaml.SafeLoader)
+    except RecursionError:
+        return None, [Diagnostic(Mark(file, 1, 1), f"the file is nested too deeply to read "
+                                                   f"(more than {MAX_DEPTH} levels is never a task)")]
     except yaml.MarkedYAMLError as exc:
         m = exc.problem_mark or exc.context_mark
         mark = _mark(file, m) if m else Mark(file, 1, 1)
@@ -134,15 +174,33 @@ def parse_yaml(text: str, file: str) -> tuple[Any, list[Diagnostic]]:
         return None, [Diagnostic(Mark(file, 1, 1), f"YAML error: {exc}")]
     if node is None:
         return None, [Diagnostic(Mark(file, 1, 1), "the file is empty", expected="a mapping")]
-    return _convert(node, file, diags), diags
+    try:
+        return _convert(node, file, diags), diags
+    except _TooLarge as exc:
+        return None, [Diagnostic(Mark(file, 1, 1), f"the file is too large to be a task or rig: {exc}")]
 
 
 def load_yaml_file(path: Path) -> tuple[Any, list[Diagnostic]]:
     """Parse a file into located data; a file that cannot be read is a diagnostic, not a crash."""
     try:
-        text = Path(path).read_text()
+        with open(path, "rb") as f:
+            data = f.read(MAX_FILE_BYTES + 1)        # bounded: /dev/zero is not read to the end
     except OSError as exc:
         return None, [Diagnostic(None, f"cannot read {path}: {exc.strerror or exc}")]
+    first = Mark(str(path), 1, 1)
+    if len(data) > MAX_FILE_BYTES:
+        return None, [Diagnostic(first, f"the file is larger than {MAX_FILE_BYTES // (1024 * 1024)} MB; "
+                                        f"no task or rig file is")]
+    if b"\0" in data:
+        return None, [Diagnostic(first, "this is a binary file, not a YAML text file",
+                                 found=f"a NUL byte at offset {data.index(bytes(1))}")]
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data[:exc.start].count(b"\n") + 1
+        return None, [Diagnostic(Mark(str(path), line, 1), "the file is not UTF-8 text",
+                                 found=f"byte 0x{data[exc.start]:02x} at offset {exc.start}",
+                                 hint="save it as UTF-8")]
     return parse_yaml(text, str(path))
 
 

@@ -653,12 +653,8 @@ class TaskLoader:
 def task_rig_file(task_file) -> Path | None:
     """The default rig a task file names (`rig:`, relative to the file), read without validating
     the task (the rig is needed first: its roles check the task); None if it names none."""
-    import yaml
     task_file = Path(task_file)
-    try:
-        doc = yaml.safe_load(task_file.read_text()) or {}
-    except (OSError, yaml.YAMLError):
-        return None
+    doc, _ = load_yaml_file(task_file)         # the same bounded, checked read as the task's own
     rig = doc.get("rig") if isinstance(doc, dict) else None
     return task_file.parent / rig if isinstance(rig, str) else None
 
