@@ -197,7 +197,10 @@ class Monitor:
             self.non_finite += 1
         else:
             tol = 1e-9 * np.maximum(1.0, np.abs(target))
-            outside = np.any(target < env.lower - tol) or np.any(target > env.upper + tol)
+            # outside the workspace is unsafe, unless it is a move back towards it (a robot
+            # that is itself outside, e.g. pushed, may only be commanded closer)
+            floor, ceiling = np.minimum(env.lower, r), np.maximum(env.upper, r)
+            outside = np.any(target < floor - tol) or np.any(target > ceiling + tol)
             too_far = np.any(np.abs(target - r) > env.max_step * (1 + 1e-9) + tol)
             if outside or too_far:
                 self.unsafe += 1

@@ -20,4 +20,4 @@ detectors:
   screw3_head: {plugin: projected_point, params: {points: [screw3_head]}}
   screw3_axis: {plugin: projected_axis, params: {from_point: screw3_shank, to_point: screw3_head}}
 envelope:                      # a box around the platform and its screws (see docs/safety.md)
-  workspace: {x: [400, 1000], y: [-300, 300], z: [50, 500], alpha: [-45, 45], beta: [-45, 45]}
+  workspace: {x: [400, 1000], y: [-300, 300], z: [10, 500], alpha: [-45, 45], beta: [-45, 45]}

@@ -36,4 +36,4 @@ detectors:
     params: {weights: screwcell_keypoints, keypoint: screw_head, near: {overhead: [0.32, 0.65], side: [0.55, 0.79]}}
   screw3_axis: {plugin: learned_axis, params: {weights: screwcell_keypoints, near: {overhead: [0.32, 0.65], side: [0.55, 0.79]}}}
 envelope:                      # a box around the platform and its screws (see docs/safety.md)
-  workspace: {x: [400, 1000], y: [-300, 300], z: [50, 500], alpha: [-45, 45], beta: [-45, 45]}
+  workspace: {x: [400, 1000], y: [-300, 300], z: [10, 500], alpha: [-45, 45], beta: [-45, 45]}

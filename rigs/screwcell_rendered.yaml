@@ -27,4 +27,4 @@ detectors:
   screw3_head: {plugin: screw_head, params: {near: {overhead: [0.32, 0.65], side: [0.55, 0.79]}}}
   screw3_axis: {plugin: screw_axis, params: {near: {overhead: [0.32, 0.65], side: [0.55, 0.79]}}}
 envelope:                      # a box around the platform and its screws (see docs/safety.md)
-  workspace: {x: [400, 1000], y: [-300, 300], z: [50, 500], alpha: [-45, 45], beta: [-45, 45]}
+  workspace: {x: [400, 1000], y: [-300, 300], z: [10, 500], alpha: [-45, 45], beta: [-45, 45]}

@@ -376,3 +376,11 @@ def test_the_servo_step_may_be_unlimited_where_the_envelope_bounds_motion():
     for bad in ([np.nan, 1.0], [0.0, 1.0], [-1.0, 1.0], []):
         with pytest.raises(ServoInputError, match="max_step"):
             ControllerConfig(max_step=bad)
+
+
+def test_a_robot_outside_its_workspace_is_only_commanded_back_towards_it():
+    guard, robot, _, _ = guarded(r0=(0.0, 0.0, -3.0))          # 3 below the floor z = 0
+    guard.command([0.0, 0.0, 1.0])
+    assert robot.sent[-1][2] == pytest.approx(-2.5)              # towards it, one max_step (0.5)
+    guard.command([0.0, 0.0, -9.0])                              # further out: clipped, still towards it
+    assert -3.0 <= robot.sent[-1][2] <= 0.0
