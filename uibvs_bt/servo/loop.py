@@ -86,7 +86,8 @@ class ServoLoop:
         self._last_step: np.ndarray | None = None
         self.noise_aware = noise_aware
         self.noise: FeatureNoise | None = None
-        self._rest: list[np.ndarray] = []
+        self._rest: list[np.ndarray] = []          # feature vectors seen at rest
+        self._rest_ticks = self._rest_missed = 0
         self._gate: OutlierGate | None = None
         if J0 is not None:
             self.estimator.reset(J0, self.probe_steps)
@@ -128,13 +129,13 @@ class ServoLoop:
     # -- resting (noise-aware) ---------------------------------------------------------------
     def _rest_tick(self, r: np.ndarray, features: Features, settled: bool) -> LoopTick:
         cfg = self.noise_aware
-        self._rest_ticks = getattr(self, "_rest_ticks", 0) + 1
+        self._rest_ticks += 1
         if self._rest_ticks > cfg.rest_frames + 300:
             raise ProbeTimeout(300)
         if settled and features.complete:
             self._rest.append(features.values.copy())
         elif not features.complete:
-            self._rest_missed = getattr(self, "_rest_missed", 0) + 1
+            self._rest_missed += 1
             if self._rest_missed > self.controller.config.lost_ticks:
                 return LoopTick(Outcome.LOST, Phase.RESTING, None, None, self.reinits,
                                 f"feature not seen at rest by {', '.join(features.missing)}")
