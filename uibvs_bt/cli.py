@@ -18,26 +18,17 @@ from .tree.source import Diagnostic, InvalidFile, load_yaml_file
 from .tree.spec import load_task, task_rig_file
 
 
-def _seed_arg(text: str) -> int:
-    """--seed: a whole number >= 0 (numpy's seeding refuses negatives)."""
-    try:
-        seed = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got {text!r}") from None
-    if seed < 0:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 0, got {seed}")
-    return seed
-
-
-def _positive_int(text: str) -> int:
-    """--max-ticks: a whole number >= 1."""
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {text!r}") from None
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number >= 1, got {n}")
-    return n
+def _whole_number(minimum: int):
+    """An argparse type: a whole number >= minimum (--seed: 0, numpy refuses negatives; --max-ticks: 1)."""
+    def parse(text: str) -> int:
+        try:
+            n = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a whole number >= {minimum}, got {text!r}") from None
+        if n < minimum:
+            raise argparse.ArgumentTypeError(f"expected a whole number >= {minimum}, got {n}")
+        return n
+    return parse
 
 
 def _rig_path(args, task_file: Path) -> Path | None:
@@ -216,9 +207,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="task parameter, or rig.<path>=VALUE for a rig value (YAML value)")
     p.add_argument("--out", default="runs", help="folder for run folders (default: ./runs)")
-    p.add_argument("--seed", type=_seed_arg, default=None,
+    p.add_argument("--seed", type=_whole_number(0), default=None,
                    help="seed for simulated rigs (default: one is drawn; meta.yaml and the summary say which)")
-    p.add_argument("--max-ticks", type=_positive_int, default=None, help="stop (robot halted) after N ticks")
+    p.add_argument("--max-ticks", type=_whole_number(1), default=None, help="stop (robot halted) after N ticks")
     p.add_argument("--quiet", action="store_true", help="no live progress line")
     p.add_argument("--save-frames", action="store_true",
                    help="write camera frames with detections drawn to RUN/frames/ when leaves finish")
