@@ -29,9 +29,11 @@ from pathlib import Path
 
 import numpy as np
 
+from uibvs_bt.interfaces import settle_frames
 from uibvs_bt.registry import default_registry
 from uibvs_bt.rig import load_rig
 from uibvs_bt.runner import run_task
+from uibvs_bt.tree.source import InvalidFile
 from uibvs_bt.tree.spec import load_task
 
 from . import REPO_ROOT as ROOT
@@ -54,8 +56,7 @@ RIGS = {
     "eye_in_hand": dict(
         rig=ROOT / "rigs" / "projective_eye_in_hand.yaml",
         goal="image_goal: {output: \"{goal}\", points: {eye: [[300, 300], [300, 700], [700, 700], [700, 300]]}}",
-        servo=dict(tool="square", extra=", probe_step: [0.05, 0.05, 0.05, 0.02, 0.02, 0.02], tolerance_px: 1.0, "
-                                          "rest_frames: 5"),
+        servo=dict(tool="square", extra=", probe_step: [0.05, 0.05, 0.05, 0.02, 0.02, 0.02], tolerance_px: 1.0"),
         envelope={},                        # the rig's own: 0.05 m / 0.05 rad a frame
         bump_mm=20.0),
 }
@@ -85,8 +86,8 @@ FAULTS = (
     + [Fault("lag", f"{n} ticks", n) for n in (1, 3)]
     + [Fault("stuck_axis", "first axis")]
     + [Fault("workspace_limit", "limit at half a probe step")]
-    + [Fault("gain", f"{k:g}x", k) for k in (2.0, 4.0)]          # 4x = 2.0, the largest gain a task may set
-)
+    + [Fault("gain", f"{k:g}x", k) for k in (2.0, 4.0, 5.0)]     # 4x = 2.0 is the largest gain a task
+)                                                                   # may set: 5x is refused by validation
 
 
 # -- fault injection -----------------------------------------------------------------------------------
@@ -137,6 +138,7 @@ class FaultyRobot:
 
     def __init__(self, robot, fault: Fault):
         self.robot, self.fault = robot, fault
+        self.settle_frames = settle_frames(robot)
         self.coordinate_names, self.coordinate_units = robot.coordinate_names, robot.coordinate_units
         self._queue: deque = deque()            # (ticks still to wait, target) of a lagging robot
 
@@ -180,6 +182,7 @@ class Monitor:
 
     def __init__(self, robot, envelope):
         self.robot, self.envelope = robot, envelope
+        self.settle_frames = settle_frames(robot)
         self.coordinate_names, self.coordinate_units = robot.coordinate_names, robot.coordinate_units
         self.commands = self.unsafe = self.non_finite = 0
         self.stopped_since_command = True
@@ -253,7 +256,7 @@ class Trial:
 
     @property
     def stopped_safely(self) -> bool:
-        return self.status == "failed" and bool(self.reason) and self.stopped
+        return self.status in ("failed", "refused") and bool(self.reason) and self.stopped
 
 
 def task_text(rig_name: str, fault: Fault) -> str:
@@ -274,7 +277,12 @@ def run_trial(rig_name: str, fault: Fault, seed: int, work: Path, keep: bool = F
     out = Path(tempfile.mkdtemp(dir=work, prefix=f"{rig_name}_{fault.kind}_{seed}_"))
     task_file = out / "trial.yaml"
     task_file.write_text(task_text(rig_name, fault))
-    task = load_task(task_file, reg, rig_spec.roles())
+    try:
+        task = load_task(task_file, reg, rig_spec.roles())
+    except InvalidFile as exc:                   # refused before the robot moved: the safest stop
+        shutil.rmtree(out, ignore_errors=True)
+        return Trial(rig_name, fault.kind, fault.label, seed, "refused", str(exc).replace("\n", " ")[:200],
+                     stopped=True, wall_s=time.perf_counter() - t0)
     rng = np.random.default_rng([seed, 7])
     state: dict = {}
 

@@ -74,6 +74,8 @@ def tool_limits(p) -> dict:
 
 # -- robots ------------------------------------------------------------------------------------------
 class WorldRobot(SimPlugin):
+    settle_frames = 0            # the simulator renders a frame after it has moved the robot
+
     """Robot protocol by delegation to the world's robot; other attributes fall through to it.
 
     A subclass builds its world (`build_world`); its `Params` has `seed`, `frame_rate_hz` and
@@ -185,6 +187,8 @@ class ProjectiveUR10Robot(ScrewdriverRobot):
 
 
 class ProjectiveEyeInHandRobot(SimPlugin):
+    settle_frames = 0            # the simulator renders a frame after it has moved the camera
+
     """Simulated free camera over a 0.5 m square (Corke's 6-DoF eye-in-hand IBVS); reports increments only."""
 
     class Params(BaseModel):

@@ -14,4 +14,4 @@ tree:
           goal: "{goal}"
           probe_step: [0.05, 0.05, 0.05, 0.02, 0.02, 0.02]
           tolerance_px: 1.0
-          rest_frames: 5             # noise-aware: measure the pixel noise at rest first
+

@@ -42,6 +42,19 @@ class Robot(Protocol):
     def speed_limits(self) -> np.ndarray:
         """Maximum speed per tool coordinate, in coordinate units per second, shape (m,)."""
 
+    # Optional: `settle_frames: int`, the frames between is_settled() and the first frame that
+    # shows the robot there (camera latency, exposure); see `settle_frames()`.
+
+
+def settle_frames(robot) -> int:
+    """Frames a probe waits after the robot reports it has settled, before it reads the features:
+    the backend's `settle_frames` if it declares one, else 1 (a real camera's frame usually lags
+    the robot by about a frame; a simulator that renders after it moves the robot declares 0)."""
+    n = getattr(robot, "settle_frames", 1)
+    if not isinstance(n, int) or isinstance(n, bool) or n < 0:
+        raise ValueError(f"settle_frames: expected an integer >= 0, got {n!r}")
+    return n
+
 
 @runtime_checkable
 class IncrementalRobot(Protocol):
@@ -74,6 +87,7 @@ class DeadReckoning:
 
     def __init__(self, robot: IncrementalRobot):
         self.incremental = robot
+        self.settle_frames = settle_frames(robot)
         self.coordinate_names = tuple(robot.coordinate_names)
         self.coordinate_units = tuple(robot.coordinate_units)
         self._r = np.zeros(len(self.coordinate_names))

@@ -24,7 +24,7 @@ from typing import Annotated, Callable, Optional
 import numpy as np
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
-from .interfaces import Robot, Spinner, UnitConversions
+from .interfaces import Robot, Spinner, UnitConversions, settle_frames
 from .numbers import Finite, Positive
 
 
@@ -142,6 +142,7 @@ class GuardedRobot:
     def __init__(self, robot: Robot, envelope: Envelope, period_s: float,
                  observation: Observation = lambda: None, event: Event = lambda status, msg: None):
         self.robot, self.envelope, self.period_s = robot, envelope, float(period_s)
+        self.settle_frames = settle_frames(robot)
         self.coordinate_names = tuple(robot.coordinate_names)
         self.coordinate_units = tuple(robot.coordinate_units)
         self.observation, self.event = observation, event

@@ -105,6 +105,9 @@ class ControllerConfig:
     `max_step` (robot units per tick, per axis) usually comes from `max_step_from_speed`; an
     axis may be unlimited (`inf`) where something else bounds the motion, e.g. the rig's safety
     envelope (`uibvs_bt.safety`).
+    A feature missing for more than `lost_ticks` ticks in a row is LOST; `hold_ticks` more may
+    pass first, with the robot held still, for a camera that comes back (a dropout, a frozen
+    stream).
     """
 
     max_step: np.ndarray
@@ -118,6 +121,7 @@ class ControllerConfig:
     divergence_ratio: float = 4.0
     max_ticks: int = 3000
     lost_ticks: int = 3
+    hold_ticks: int = 0
     point_tolerance: float | None = None
 
     def __post_init__(self) -> None:
@@ -137,8 +141,10 @@ class ControllerConfig:
             v = getattr(self, name)
             if not isinstance(v, (int, np.integer)) or v < 1:
                 raise ServoInputError(f"{name}: expected an integer >= 1, got {v!r}")
-        if not isinstance(self.lost_ticks, (int, np.integer)) or self.lost_ticks < 0:
-            raise ServoInputError(f"lost_ticks: expected an integer >= 0, got {self.lost_ticks!r}")
+        for name in ("lost_ticks", "hold_ticks"):
+            v = getattr(self, name)
+            if not isinstance(v, (int, np.integer)) or v < 0:
+                raise ServoInputError(f"{name}: expected an integer >= 0, got {v!r}")
         if not 0 < self.stall_ratio <= 1:
             raise ServoInputError(f"stall_ratio: expected 0 < stall_ratio <= 1, got {self.stall_ratio}")
         if self.divergence_ratio <= 1:
@@ -180,6 +186,11 @@ class ServoController:
         self._best = np.inf
         self._lost_run = 0
 
+    @property
+    def lost_run(self) -> int:
+        """Ticks in a row (up to this one) whose features were incomplete."""
+        return self._lost_run
+
     def _tolerance(self, groups: int) -> np.ndarray:
         tol = np.atleast_1d(np.asarray(self.config.tolerance, dtype=float))
         if tol.size == 1:
@@ -214,7 +225,7 @@ class ServoController:
             self._lost_run += 1
             self._recent.clear()
             self._recent_sum = None
-            outcome = Outcome.LOST if self._lost_run > c.lost_ticks else self._budget()
+            outcome = Outcome.LOST if self._lost_run > c.lost_ticks + c.hold_ticks else self._budget()
             return ControlStep(outcome, zero, np.full(n_groups, np.nan), np.nan)
         self._lost_run = 0
         error = goal - features.values

@@ -39,6 +39,7 @@ class LoopTick:
     reinits: int
     reason: str = ""
     control: ControlStep | None = None
+    hold: bool = False                 # features lost past the coasting ticks: stop the robot
 
 
 class ServoLoop:
@@ -102,6 +103,12 @@ class ServoLoop:
     def J(self) -> np.ndarray:
         return self.estimator.J
 
+    @property
+    def _blind_ticks(self) -> int:
+        """Ticks a still robot (at rest, at a probe point) may wait for a missing feature."""
+        c = self.controller.config
+        return c.lost_ticks + c.hold_ticks
+
     def set_goal(self, goal) -> None:
         """Replace f* (e.g. the goal was re-detected after a camera moved)."""
         self.goal = as_vector("goal", goal, self.goal.shape[0])
@@ -136,7 +143,7 @@ class ServoLoop:
             self._rest.append(features.values.copy())
         elif not features.complete:
             self._rest_missed += 1
-            if self._rest_missed > self.controller.config.lost_ticks:
+            if self._rest_missed > self._blind_ticks:
                 return LoopTick(Outcome.LOST, Phase.RESTING, None, None, self.reinits,
                                 f"feature not seen at rest by {', '.join(features.missing)}")
         if len(self._rest) < cfg.rest_frames:
@@ -158,7 +165,7 @@ class ServoLoop:
                 f0 = self.noise.mean                     # the rest frames' mean: less noisy
             snr = self.noise_aware.probe_snr if self.noise_aware is not None else 0.0
             self._probe = ProbeStepper(r, self.probe_steps, self.min_feature_change,
-                                       self.probe_settle_ticks, self.controller.config.lost_ticks, f0,
+                                       self.probe_settle_ticks, self._blind_ticks, f0,
                                        noise=self.noise, min_snr=snr)
             self._return_to = None
             return self._probing("probe move 1", self._probe.next_target())
@@ -230,7 +237,9 @@ class ServoLoop:
         if outcome is Outcome.RUNNING and features.complete:
             target = r + step.step
             self._last_step = step.step
-        elif outcome is Outcome.RUNNING and self.coast_when_lost and self._last_step is not None:
+        holding = not features.complete and self.controller.lost_run > self.controller.config.lost_ticks
+        if (outcome is Outcome.RUNNING and self.coast_when_lost and self._last_step is not None
+                and not features.complete and not holding):
             target = r + self._last_step
         reason = "" if outcome is Outcome.RUNNING else outcome.value
         if not features.complete:
@@ -238,5 +247,7 @@ class ServoLoop:
                       if outlier else f"feature not seen by {', '.join(features.missing)}")
             if target is not None:
                 reason += " (coasting)"
+            elif holding and outcome is Outcome.RUNNING:
+                reason += " (holding still, waiting for it)"
         return LoopTick(outcome, Phase.SERVOING, target, step.group_errors, self.reinits,
-                        reason, step)
+                        reason, step, hold=holding and outcome is Outcome.RUNNING)

@@ -26,7 +26,8 @@ class NoiseAware:
     outlier_snr: a frame whose prediction error exceeds this many σ·√2 — and 4× the recent typical
                  error — is an outlier: no J update, no control step from it (a missed frame). Two
                  in a row are a real change (a bumped camera) and are accepted.
-    floor:       σ never below this (feature units), so a noise-free simulation keeps sane tests.
+    floor:       σ never below this (feature units), so a noise-free simulation keeps sane tests;
+                 the servo leaves use a tenth of their stop tolerance.
     """
 
     rest_frames: int = 5

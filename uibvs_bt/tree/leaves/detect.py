@@ -21,7 +21,8 @@ class Detect(Leaf):
         output: Out("goal") = Field(description="blackboard key to write the goal to, e.g. '{home}'")
         cameras: OptionalRoles("cameras") = Field(None, description="cameras to use (default: all)")
         frames: int = Field(3, ge=1, description="frames to average (static goals: noise / √frames)")
-        max_misses: int = Field(5, ge=0, description="frames a camera may miss before failing")
+        max_misses: int = Field(30, ge=0, description="frames a camera may miss before failing (the robot "
+                                                        "is still: a dropout or a frozen stream may pass)")
 
     def initialise(self) -> None:
         self._cams = self.cameras(self.params.cameras)

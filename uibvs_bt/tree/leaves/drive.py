@@ -57,6 +57,8 @@ class ServoDrive:
         if tick.outcome.finished:
             detail = tick.reason if tick.reason and tick.reason != tick.outcome.value else ""
             return leaf.fail(f"{tick.outcome.value}: {detail}" if detail else tick.outcome.value)
+        if tick.hold:
+            robot.stop()                    # blind past the coasting ticks: wait where it is
         if tick.target is not None:
             full = r.copy()
             full[self.axes] = tick.target

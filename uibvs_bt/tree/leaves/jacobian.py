@@ -7,12 +7,13 @@ not seen fails at once.
 """
 from __future__ import annotations
 
-from typing import Literal
+from typing import Literal, Optional
 
 import numpy as np
 from py_trees.common import Status
 from pydantic import Field
 
+from ...interfaces import settle_frames
 from ...safety import EnvelopeRefusal
 from ...servo import ProbeError, ProbeStep, ProbeStepper, ProbeWait
 from ..context import JacobianEstimate
@@ -31,7 +32,8 @@ class InitJacobian(AxesLeaf):
         output: Out("jacobian") = Field(description="key to write the Jacobian to, e.g. '{J}'")
         min_feature_change: float = Field(1.0, ge=0, description="smallest feature change a probe "
                                                                   "must cause (px, or rad for angles)")
-        settle_ticks: int = Field(1, ge=0, description="frames to wait after each probe move")
+        settle_ticks: Optional[int] = Field(None, ge=0, description="frames to wait after each probe move "
+                                                                    "(default: the robot's settle_frames)")
 
     def initialise(self) -> None:
         p = self.params
@@ -45,7 +47,8 @@ class InitJacobian(AxesLeaf):
         self._steps = probe_steps(p.probe_step, speed)
         self._r_full = self.ctx.robot.coordinates().copy()
         self._probe = ProbeStepper(self._r_full[self._axes], self._steps, p.min_feature_change,
-                                   settle_ticks=p.settle_ticks)
+                                   settle_ticks=settle_frames(self.ctx.robot) if p.settle_ticks is None
+                                   else p.settle_ticks)
         self._refused = self._command(self._probe.next_target())
 
     def _command(self, target_axes) -> str:

@@ -11,6 +11,7 @@ import numpy as np
 from py_trees.common import Status
 from pydantic import Field, field_validator
 
+from ...interfaces import settle_frames
 from ...servo import ControllerConfig, NoiseAware, ServoLoop, form_angle, form_magnitude, make_estimator
 from ..context import Goal, JacobianEstimate
 from ..ports import In, OptionalInOut, OptionalRole
@@ -36,15 +37,19 @@ class ImageServo(AxesLeaf):
         damping: float = Field(1e-3, ge=0, description="relative damping of the pseudo-inverse")
         max_reinits: int = Field(2, ge=0, description="Jacobian re-initialisations on stall/divergence")
         max_ticks: int = Field(3000, ge=1, description="tick budget")
-        lost_ticks: int = Field(3, ge=0, description="ticks a feature may be missing before failing")
+        lost_ticks: int = Field(3, ge=0, description="ticks a feature may be missing (coasting, see below) "
+                                                     "before the robot is stopped to wait for it")
+        wait_lost_ticks: int = Field(30, ge=0, description="ticks to wait, stopped, for a lost feature to "
+                                                           "come back (a dropout, a frozen camera) before failing")
         coast_when_lost: bool = Field(True, description="while a feature is missing (≤ lost_ticks), repeat "
                                                         "the last step rather than stop where it is unseen")
         goal_detector: OptionalRole("detectors") = Field(
             None, description="re-detect the goal with this detector while servoing, so the goal "
                               "follows a camera that was moved (default: the goal key stays fixed)")
         redetect_every: int = Field(1, ge=1, description="ticks between goal re-detections")
-        rest_frames: int = Field(0, ge=0, description="noise-aware servoing: watch the tool this many frames "
-                                                      "at rest first and measure its noise σ (0: off; >= 2)")
+        rest_frames: int = Field(5, ge=0, description="noise-aware servoing: watch the tool this many frames "
+                                                      "at rest first and measure its noise σ (>= 2; 0 turns "
+                                                      "it off: the paper's plain thresholds)")
         probe_snr: float = Field(10.0, ge=0, allow_inf_nan=False,
                                  description="noise-aware: a probe axis must change some feature by this "
                                              "many σ (its step is grown until it does)")
@@ -70,6 +75,10 @@ class ImageServo(AxesLeaf):
 
     def point_tolerance(self) -> float | None:
         return None
+
+    # The measured noise σ is never taken below a tenth of the stop tolerance (feature units:
+    # px for points, the orientation form's units for angles), so a noise-free simulation keeps
+    # thresholds that mean something.
 
     def report_error(self, worst: float) -> None:
         self.ctx.telemetry.error_px = worst
@@ -97,13 +106,14 @@ class ImageServo(AxesLeaf):
         config = ControllerConfig(max_step=speed * period, tolerance=self.tolerance(), gain=p.gain,
                                   damping=p.damping, settle_ticks=p.settle_ticks,
                                   max_ticks=p.max_ticks, lost_ticks=p.lost_ticks,
-                                  point_tolerance=self.point_tolerance())
+                                  hold_ticks=p.wait_lost_ticks, point_tolerance=self.point_tolerance())
         estimator = make_estimator(p.estimator, min_feature_step=self.min_feature_step())
-        noise = NoiseAware(rest_frames=p.rest_frames, probe_snr=p.probe_snr,
-                           outlier_snr=p.outlier_snr) if p.rest_frames else None
+        noise = NoiseAware(rest_frames=p.rest_frames, probe_snr=p.probe_snr, outlier_snr=p.outlier_snr,
+                           floor=self.tolerance() / 10) if p.rest_frames else None
         self._loop = ServoLoop(goal_vec, estimator, config, probe_steps=steps,
                                min_feature_change=self.min_feature_change(), max_reinits=p.max_reinits,
-                               J0=J0, coast_when_lost=p.coast_when_lost, noise_aware=noise)
+                               J0=J0, coast_when_lost=p.coast_when_lost, noise_aware=noise,
+                               probe_settle_ticks=settle_frames(self.ctx.robot))
         self._drive = ServoDrive(self, self._loop, self._source, self._axes, self.report_error,
                                  track_goal=self._track_goal)
 

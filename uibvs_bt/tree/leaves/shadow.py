@@ -7,6 +7,7 @@ import numpy as np
 from py_trees.common import Status
 from pydantic import Field
 
+from ...interfaces import settle_frames
 from ...servo import BroydenEstimator, ControllerConfig, Features, ServoLoop, fit_line
 from ..ports import LeafParams, Role
 from .base import Leaf, servo_speed
@@ -45,7 +46,10 @@ class ShadowServo(Leaf):
         gain: float = Field(0.5, gt=0, le=1, description="gain (≤ 1 so the tip never overshoots)")
         max_reinits: int = Field(1, ge=0, description="Jacobian re-initialisations on stall")
         max_ticks: int = Field(3000, ge=1, description="tick budget")
-        lost_ticks: int = Field(3, ge=0, description="ticks tip or shadow may be missing")
+        lost_ticks: int = Field(3, ge=0, description="ticks tip or shadow may be missing before the robot "
+                                                     "is stopped to wait for them")
+        wait_lost_ticks: int = Field(30, ge=0, description="ticks to wait, stopped, for tip and shadow to "
+                                                           "come back before failing")
 
     def check_rig(self) -> None:
         self.axis_indices([self.params.axis])
@@ -60,12 +64,13 @@ class ShadowServo(Leaf):
         config = ControllerConfig(max_step=speed * self.ctx.rig.clock.period_s,
                                   tolerance=p.tolerance_px, gain=p.gain,
                                   settle_ticks=p.settle_ticks, max_ticks=p.max_ticks,
-                                  lost_ticks=p.lost_ticks)
+                                  lost_ticks=p.lost_ticks, hold_ticks=p.wait_lost_ticks)
         # Skip J updates for steps predicted to change the distance by < 1 px: at slow speeds one
         # step is below the detectors' noise, and such secants flip J's sign (the servo stalls).
         self._loop = ServoLoop(np.full(1, p.stop_px), BroydenEstimator(min_feature_step=1.0), config,
                                probe_steps=step,
-                               min_feature_change=0.5, max_reinits=p.max_reinits)
+                               min_feature_change=0.5, max_reinits=p.max_reinits,
+                               probe_settle_ticks=settle_frames(self.ctx.robot))
         self._drive = ServoDrive(self, self._loop, self._source, self._axes, self.report_error,
                                  final_move=self.final_move)
 
