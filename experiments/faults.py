@@ -60,6 +60,9 @@ RIGS = {
         envelope={},                        # the rig's own: 0.05 m / 0.05 rad a frame
         bump_mm=20.0),
 }
+# Each rig's share of the trials: a UR10 trial (arm dynamics in 2 ms sub-steps) costs ~6x a
+# stage or eye-in-hand trial, so it gets a fifth of them — still >= 70 per fault cell at 10 000.
+SHARE = {"stage": 0.4, "ur10": 0.2, "eye_in_hand": 0.4}
 NOMINAL_GAIN = 0.5
 MAX_TICKS = 3000             # the runner's backstop: a trial that reaches it failed, the robot stopped
 
@@ -331,10 +334,10 @@ def _run_chunk(args) -> list[Trial]:
 
 # -- the study -----------------------------------------------------------------------------------------
 def plan(trials: int, seed: int) -> list[tuple[str, Fault, int]]:
-    """Trials spread evenly over every rig × fault × severity, seeds seed, seed + 1, ..."""
-    cells = [(r, f) for f in FAULTS for r in RIGS]
-    per = max(1, math.ceil(trials / len(cells)))
-    return [(r, f, seed + i) for i in range(per) for r, f in cells]
+    """At least `trials` trials over every rig × fault × severity, each rig's share (`SHARE`) spread
+    evenly over the faults; seeds seed, seed + 1, ... in each cell."""
+    per = {r: max(1, math.ceil(trials * SHARE[r] / len(FAULTS))) for r in RIGS}
+    return [(r, f, seed + i) for i in range(max(per.values())) for f in FAULTS for r in RIGS if i < per[r]]
 
 
 def table_markdown(trials: list[Trial]) -> str:
@@ -402,8 +405,10 @@ def main(argv: list[str] | None = None) -> int:
     finally:
         if not args.keep_runs:
             shutil.rmtree(work, ignore_errors=True)
-    header = (f"Fault study: {len(trials)} trials (seeds from {args.seed}), {time.perf_counter() - t0:.0f} s with "
-              f"{args.workers} worker(s); `uibvs study faults --trials {args.trials} --seed {args.seed}`\n\n")
+    per_rig = ", ".join(f"{r} {sum(t.rig == r for t in trials)}" for r in RIGS)
+    header = (f"Fault study: {len(trials)} trials ({per_rig}; seeds from {args.seed}), "
+              f"{time.perf_counter() - t0:.0f} s with {args.workers} worker(s); "
+              f"`uibvs study faults --trials {args.trials} --seed {args.seed}`\n\n")
     text = header + table_markdown(trials) + "\n" + summary_line(trials) + "\n"
     (args.out / "table.md").write_text(text)
     print(table_markdown(trials))

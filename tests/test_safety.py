@@ -384,3 +384,51 @@ def test_a_robot_outside_its_workspace_is_only_commanded_back_towards_it():
     assert robot.sent[-1][2] == pytest.approx(-2.5)              # towards it, one max_step (0.5)
     guard.command([0.0, 0.0, -9.0])                              # further out: clipped, still towards it
     assert -3.0 <= robot.sent[-1][2] <= 0.0
+
+
+class FreezingCamera:
+    """A test double wrapping a real camera: frames `start` .. `start + length - 1` repeat the
+    frame before them (a frozen stream), then the real frames come back."""
+
+    def __init__(self, camera, start, length):
+        self.camera, self.start, self.length, self.name = camera, start, length, camera.name
+        self.grabs, self.last = 0, None
+
+    def grab(self):
+        self.grabs += 1
+        if self.last is None or not self.start <= self.grabs < self.start + self.length:
+            self.last = self.camera.grab()
+        return self.last
+
+
+def test_a_camera_frozen_mid_servo_stops_the_robot_which_waits_and_then_servos_on(tmp_path):
+    """15 stale frames mid-servo (more than the 3 the servo may coast): the robot is stopped,
+    nothing is commanded while the camera is frozen, and the servo converges once it is back."""
+    reg = default_registry()
+    spec = load_rig(RIGS / "projective_stage.yaml", reg)
+    task_file = tmp_path / "t.yaml"
+    task_file.write_text("task: t\ntree:\n  sequence:\n    children:\n"
+                         "      - detect: {detector: cone_vertex, output: '{home}'}\n"
+                         "      - point_servo: {tool: forceps_tip, goal: '{home}'}\n")
+    task = load_task(task_file, reg, spec.roles())
+    log = []
+
+    def on_rig(rig):
+        rig.cameras["side"] = FreezingCamera(rig.cameras["side"], start=80, length=15)
+
+    def spy(tick, ctx):
+        robot = ctx.rig.robot
+        if not hasattr(robot, "_spied"):
+            robot._spied = True
+            real_command, real_stop = robot.command, robot.stop
+            robot.command = lambda t: (log.append(("command", ctx.tick)), real_command(t))[1]
+            robot.stop = lambda: (log.append(("stop", ctx.tick)), real_stop())[1]
+    result = run_task(task, spec, reg, out=tmp_path, seed=0, progress=None, on_rig=on_rig, on_tick=spy,
+                      max_ticks=1500)
+    assert result.status == "succeeded", result.reason
+    events = (result.run_dir / "events.jsonl").read_text()
+    assert '"status": "HOLD", "message": "robot stopped: feature not seen by side' in events and "STALE" in events
+    stops = [t for kind, t in log if kind == "stop"]
+    assert stops, "the robot was never stopped while the camera was frozen"
+    held = range(stops[0], stops[0] + 10)           # stopped: no command until the frames are news
+    assert not [t for kind, t in log if kind == "command" and t in held]

@@ -313,6 +313,26 @@ def test_loop_coasts_through_lost_ticks_then_reports_lost():
     assert loop.tick(r, point_features([None])).outcome is Outcome.LOST
 
 
+def test_loop_past_the_coasting_ticks_holds_still_waits_and_resumes_or_reports_lost():
+    """hold_ticks: after lost_ticks of coasting the loop asks for the robot to be stopped and
+    waits (no target) for the feature to come back; back in time it servos on, else LOST."""
+    def lose(ticks: int):
+        loop = ServoLoop([0.0, 0.0], BroydenEstimator(),
+                         config(lost_ticks=2, hold_ticks=3, gain=1.0, max_step=[1.0, 1.0]),
+                         probe_steps=[1.0, 1.0], J0=np.eye(2), coast_when_lost=True)
+        loop.tick(np.zeros(2), point_features([(5.0, 0.0)]))
+        return loop, [loop.tick(np.array([-1.0, 0.0]), point_features([None])) for _ in range(ticks)]
+
+    loop, ticks = lose(5)
+    assert [t.target is not None for t in ticks] == [True, True, False, False, False]   # coast, then hold
+    assert [t.hold for t in ticks] == [False, False, True, True, True]
+    assert all(t.outcome is Outcome.RUNNING for t in ticks) and "holding still" in ticks[-1].reason
+    back = loop.tick(np.array([-3.0, 0.0]), point_features([(2.0, 0.0)]))
+    assert back.outcome is Outcome.RUNNING and not back.hold and back.target[0] < -3.0     # on, towards 0
+    _, ticks = lose(6)
+    assert ticks[-1].outcome is Outcome.LOST and not ticks[-1].hold
+
+
 def test_loop_without_coasting_holds_while_lost():
     loop = _servoing_loop(coast=False)
     t = loop.tick(np.array([-1.0, 0.0]), point_features([None]))

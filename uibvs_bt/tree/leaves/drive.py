@@ -30,6 +30,7 @@ class ServoDrive:
         self.leaf, self.loop, self.source, self.axes = leaf, loop, source, axes
         self.report_error, self.final_move, self.track_goal = report_error, final_move, track_goal
         self.settling = False               # converged: waiting for the robot to come to rest
+        self.holding = False                # features lost: the robot stopped, waiting for them
 
     def update(self) -> Status:
         leaf, loop = self.leaf, self.loop
@@ -59,6 +60,9 @@ class ServoDrive:
             return leaf.fail(f"{tick.outcome.value}: {detail}" if detail else tick.outcome.value)
         if tick.hold:
             robot.stop()                    # blind past the coasting ticks: wait where it is
+            if not self.holding:
+                leaf.ctx.event(leaf.name, "HOLD", f"robot stopped: {tick.reason}")
+        self.holding = tick.hold
         if tick.target is not None:
             full = r.copy()
             full[self.axes] = tick.target
