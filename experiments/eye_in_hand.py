@@ -26,7 +26,7 @@ from uibvs_bt.rig import load_rig
 from uibvs_bt.runner import run_task
 from uibvs_bt.tree.spec import load_task
 
-from . import REPO_ROOT as ROOT, parsed_overrides
+from . import REPO_ROOT as ROOT, parsed_overrides, repo_relative
 
 TASK = ROOT / "tasks" / "eye_in_hand.yaml"
 RIG = ROOT / "rigs" / "projective_eye_in_hand.yaml"
@@ -47,10 +47,10 @@ class EyeInHandRun:
 
 
 def run_once(seed: int, noise_px: float, out: Path, rig_overrides: dict | None = None,
-             task_params: dict | None = None) -> EyeInHandRun:
+             task_params: dict | None = None, task_file: Path = TASK) -> EyeInHandRun:
     reg = default_registry()
     spec = load_rig(RIG, reg, {"robot.params.noise_px": noise_px, **(rig_overrides or {})})
-    task = load_task(TASK, reg, spec.roles(), task_params or {})
+    task = load_task(task_file, reg, spec.roles(), task_params or {})
     seen = {}
     poses: list[tuple[np.ndarray, np.ndarray]] = []
 
@@ -79,8 +79,8 @@ def run_once(seed: int, noise_px: float, out: Path, rig_overrides: dict | None =
                         float(np.linalg.norm(world.robot.p_wc - world.goal_position)))
 
 
-def table_markdown(runs: list[EyeInHandRun], noise_px: float) -> str:
-    lines = [f"Eye-in-hand (Corke §15.2.2), `{TASK.relative_to(ROOT)}` on `{RIG.relative_to(ROOT)}`, "
+def table_markdown(runs: list[EyeInHandRun], noise_px: float, task_file: Path = TASK) -> str:
+    lines = [f"Eye-in-hand (Corke §15.2.2), `{repo_relative(task_file)}` on `{repo_relative(RIG)}`, "
              f"{noise_px:g} px pixel noise", "",
              "| seed | status | ticks | final error px | path deviation m | largest step m | largest step rad "
              "| end to goal m | reason |", "|---|---|---|---|---|---|---|---|---|"]
@@ -107,6 +107,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--first-seed", type=int, default=0)
     ap.add_argument("--noise", type=float, default=0.3, help="pixel noise std (px)")
     ap.add_argument("--out", type=Path, default=Path("results/eye_in_hand"))
+    ap.add_argument("--task", type=Path, default=TASK, help="task file (default: tasks/eye_in_hand.yaml; "
+                                                            "its rig is always the eye-in-hand rig)")
     ap.add_argument("--set", action="append", default=[], metavar="[rig.]PATH=VALUE",
                     help="task parameter or rig value (rig.envelope.max_step.x=0.02)")
     args = ap.parse_args(argv)
@@ -115,14 +117,14 @@ def main(argv: list[str] | None = None) -> int:
     runs = []
     for seed in range(args.first_seed, args.first_seed + args.seeds):
         t0 = time.perf_counter()
-        run = run_once(seed, args.noise, args.out / "runs", rig_overrides, task_params)
+        run = run_once(seed, args.noise, args.out / "runs", rig_overrides, task_params, args.task)
         runs.append(run)
         print(f"seed {seed}: {run.status} in {run.ticks} ticks ({time.perf_counter() - t0:.1f} s), path deviation "
               f"{run.path_deviation_m:.3f} m" + ("" if run.status == "succeeded" else f" — {run.reason}"),
               file=sys.stderr)
-        (args.out / "table.md").write_text(table_markdown(runs, args.noise))
+        (args.out / "table.md").write_text(table_markdown(runs, args.noise, args.task))
         (args.out / "results.yaml").write_text(yaml.safe_dump([asdict(r) for r in runs], sort_keys=False))
-    print(table_markdown(runs, args.noise), end="")
+    print(table_markdown(runs, args.noise, args.task), end="")
     return 0
 
 

@@ -28,3 +28,8 @@ detectors:
   screw3_axis: {plugin: screw_axis, params: {near: {overhead: [0.32, 0.65], side: [0.55, 0.79]}}}
 envelope:                      # a box around the platform and its screws (see docs/safety.md)
   workspace: {x: [400, 1000], y: [-300, 300], z: [10, 500], alpha: [-45, 45], beta: [-45, 45]}
+  # The tip detector misses frames while the tip is at a screw head (the retract starts there):
+  # the task coasts up to 30 of them (its lost_ticks), so this cell allows 30 blind commands,
+  # reaching at most 30 mm / 5 deg from where the features were last seen.
+  max_blind_ticks: 30
+  max_blind_distance: {x: 30, y: 30, z: 30, alpha: 5, beta: 5}

@@ -432,3 +432,26 @@ def test_a_camera_frozen_mid_servo_stops_the_robot_which_waits_and_then_servos_o
     assert stops, "the robot was never stopped while the camera was frozen"
     held = range(stops[0], stops[0] + 10)           # stopped: no command until the frames are news
     assert not [t for kind, t in log if kind == "command" and t in held]
+
+
+def test_probe_settle_frames_come_from_the_robot_backend():
+    """A backend says how many frames after is_settled() a frame shows it there; 1 when silent
+    (a real camera lags by about a frame), 0 for the simulators (they render after moving)."""
+    from uibvs_bt.interfaces import DeadReckoning, settle_frames
+    env = Envelope.resolve(None, NAMES, PERIOD)
+    assert settle_frames(FakeRobot()) == 1
+    assert guard_robot(FakeRobot(), env, PERIOD).settle_frames == 1
+
+    class Instant(FakeRobot):
+        settle_frames = 0
+    assert guard_robot(Instant(), env, PERIOD).settle_frames == 0
+    for bad in (-1, 1.5, True):
+        class Bad(FakeRobot):
+            settle_frames = bad
+        with pytest.raises(ValueError, match="settle_frames"):
+            settle_frames(Bad())
+    reg = default_registry()
+    for rig_file in ("projective_stage.yaml", "projective_eye_in_hand.yaml"):
+        rig, _ = build_rig(load_rig(RIGS / rig_file, reg), reg, seed=0)
+        assert rig.robot.settle_frames == 0, rig_file
+    assert isinstance(rig.robot, DeadReckoning)       # the eye-in-hand camera: forwarded through it

@@ -190,7 +190,11 @@ def cmd_study(args) -> int:
     except PluginError as exc:
         print(exc, file=sys.stderr)
         return EXIT_INVALID
-    return int(study.factory(list(args.args)) or 0)
+    try:
+        return int(study.factory(list(args.args)) or 0)
+    except InvalidFile as exc:              # a study's task or rig (or --set) is invalid: located
+        print(exc, file=sys.stderr)
+        return EXIT_INVALID
 
 
 def build_parser() -> argparse.ArgumentParser:

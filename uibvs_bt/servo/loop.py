@@ -48,10 +48,13 @@ class ServoLoop:
     `goal` is f*; `probe_steps` the central-difference step per axis. On STALLED or DIVERGED the
     loop probes J again from where the robot is, up to `max_reinits` times, before giving up.
     Probes (a `ProbeStepper`) wait until the robot reports it has settled, plus
-    `probe_settle_ticks` frames (for camera latency), before reading the features. With `coast_when_lost`, a tick whose features
-    are incomplete (at most the controller's `lost_ticks` in a row) repeats the last servo step
-    instead of stopping: a feature that vanishes while passing an occluder's edge comes back,
-    whereas a robot frozen where a camera cannot see the feature stays blind.
+    `probe_settle_ticks` frames (for camera latency), before reading the features. With
+    `coast_when_lost`, a tick whose features are incomplete (at most `coast_ticks` in a row,
+    default and at most the controller's `lost_ticks`; the leaves pass the safety envelope's
+    blind-command limit) repeats the last servo step instead of stopping: a feature that vanishes
+    while passing an occluder's edge comes back, whereas a robot frozen where a camera cannot see
+    the feature stays blind. Past that the loop asks for the robot to be held still (`hold`) and
+    waits, up to the controller's `hold_ticks` more, for the features to return.
 
     With `noise_aware` (a `NoiseAware`), the loop first watches the features at rest for a few
     frames and measures their noise σ per feature; then probe steps must change some feature by
@@ -63,7 +66,7 @@ class ServoLoop:
     def __init__(self, goal, estimator: JacobianEstimator, config: ControllerConfig,
                  probe_steps, min_feature_change: float = 1.0, max_reinits: int = 2,
                  J0=None, probe_settle_ticks: int = 1, coast_when_lost: bool = False,
-                 noise_aware: NoiseAware | None = None):
+                 noise_aware: NoiseAware | None = None, coast_ticks: int | None = None):
         self.goal = as_vector("goal", goal)
         self.estimator = estimator
         self.controller = ServoController(config)
@@ -84,6 +87,9 @@ class ServoLoop:
         self._return_to: np.ndarray | None = None    # after a probe that ended unseen: its centre
         self._prev: tuple[np.ndarray, np.ndarray] | None = None
         self.coast_when_lost = bool(coast_when_lost)
+        self.coast_ticks = config.lost_ticks if coast_ticks is None else coast_ticks
+        if not isinstance(self.coast_ticks, int) or self.coast_ticks < 0:
+            raise ServoInputError(f"coast_ticks: expected an integer >= 0, got {coast_ticks!r}")
         self._last_step: np.ndarray | None = None
         self.noise_aware = noise_aware
         self.noise: FeatureNoise | None = None
@@ -237,7 +243,8 @@ class ServoLoop:
         if outcome is Outcome.RUNNING and features.complete:
             target = r + step.step
             self._last_step = step.step
-        holding = not features.complete and self.controller.lost_run > self.controller.config.lost_ticks
+        holding = not features.complete and self.controller.lost_run > min(self.coast_ticks,
+                                                                          self.controller.config.lost_ticks)
         if (outcome is Outcome.RUNNING and self.coast_when_lost and self._last_step is not None
                 and not features.complete and not holding):
             target = r + self._last_step

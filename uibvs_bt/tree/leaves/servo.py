@@ -41,8 +41,9 @@ class ImageServo(AxesLeaf):
                                                      "before the robot is stopped to wait for it")
         wait_lost_ticks: int = Field(30, ge=0, description="ticks to wait, stopped, for a lost feature to "
                                                            "come back (a dropout, a frozen camera) before failing")
-        coast_when_lost: bool = Field(True, description="while a feature is missing (≤ lost_ticks), repeat "
-                                                        "the last step rather than stop where it is unseen")
+        coast_when_lost: bool = Field(True, description="while a feature is missing (≤ lost_ticks, and ≤ the "
+                                                        "envelope's max_blind_ticks), repeat the last step "
+                                                        "rather than stop where it is unseen")
         goal_detector: OptionalRole("detectors") = Field(
             None, description="re-detect the goal with this detector while servoing, so the goal "
                               "follows a camera that was moved (default: the goal key stays fixed)")
@@ -113,9 +114,17 @@ class ImageServo(AxesLeaf):
         self._loop = ServoLoop(goal_vec, estimator, config, probe_steps=steps,
                                min_feature_change=self.min_feature_change(), max_reinits=p.max_reinits,
                                J0=J0, coast_when_lost=p.coast_when_lost, noise_aware=noise,
-                               probe_settle_ticks=settle_frames(self.ctx.robot))
+                               probe_settle_ticks=settle_frames(self.ctx.robot),
+                               coast_ticks=self._coast_ticks())
         self._drive = ServoDrive(self, self._loop, self._source, self._axes, self.report_error,
                                  track_goal=self._track_goal)
+
+    def _coast_ticks(self) -> int:
+        """Coast at most `lost_ticks`, and never past the safety envelope's blind-command limit:
+        then the robot is held still (and waits `wait_lost_ticks`) rather than refused."""
+        envelope = getattr(self.ctx.robot, "envelope", None)
+        limit = envelope.max_blind_ticks if envelope is not None else self.params.lost_ticks
+        return min(self.params.lost_ticks, limit)
 
     def _start_jacobian(self, n_features: int) -> np.ndarray | None:
         """The Jacobian to start from (the `jacobian` key, checked against this servo), or None."""
