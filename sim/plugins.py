@@ -74,12 +74,12 @@ def tool_limits(p) -> dict:
 
 # -- robots ------------------------------------------------------------------------------------------
 class WorldRobot(SimPlugin):
-    settle_frames = 0            # the simulator renders a frame after it has moved the robot
-
     """Robot protocol by delegation to the world's robot; other attributes fall through to it.
 
     A subclass builds its world (`build_world`); its `Params` has `seed`, `frame_rate_hz` and
     `realtime_factor`."""
+
+    settle_frames = 0            # the simulator renders a frame after it has moved the robot
 
     def build_world(self, p, seed: int):
         raise NotImplementedError
@@ -187,9 +187,9 @@ class ProjectiveUR10Robot(ScrewdriverRobot):
 
 
 class ProjectiveEyeInHandRobot(SimPlugin):
-    settle_frames = 0            # the simulator renders a frame after it has moved the camera
-
     """Simulated free camera over a 0.5 m square (Corke's 6-DoF eye-in-hand IBVS); reports increments only."""
+
+    settle_frames = 0            # the simulator renders a frame after it has moved the camera
 
     class Params(BaseModel):
         model_config = ConfigDict(extra="forbid")

@@ -82,9 +82,9 @@ def test_an_image_goal_naming_a_camera_the_rig_lacks_is_refused_before_anything_
         run_task(load_task(task, reg, spec.roles()), spec, reg, out=tmp_path, seed=0, progress=None)
 
 
-@pytest.mark.parametrize("seed", [0, 12])
+@pytest.mark.parametrize("seed", [0, 3])
 def test_the_shipped_task_converges_with_pixel_noise_near_the_straight_path(tmp_path, seed):
-    """Seed 12 is the 0.3 px seed of seeds 0-19 whose camera strayed farthest (0.545 m)."""
+    """Seed 3 is the 0.3 px seed of seeds 0-19 whose camera strayed farthest (0.310 m)."""
     run = run_once(seed, 0.3, tmp_path)
     assert run.status == "succeeded", run.reason
     assert run.final_error_px < 1.5 and run.final_distance_m < 0.02

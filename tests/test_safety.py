@@ -401,15 +401,18 @@ class FreezingCamera:
         return self.last
 
 
-def test_a_camera_frozen_mid_servo_stops_the_robot_which_waits_and_then_servos_on(tmp_path):
-    """15 stale frames mid-servo (more than the 3 the servo may coast): the robot is stopped,
-    nothing is commanded while the camera is frozen, and the servo converges once it is back."""
+@pytest.mark.parametrize("lost", ["", ", lost_ticks: 30"])
+def test_a_camera_frozen_mid_servo_stops_the_robot_which_waits_and_then_servos_on(tmp_path, lost):
+    """15 stale frames mid-servo (more than the 3 blind commands the envelope allows): the robot
+    coasts 3 ticks, is stopped — even when the task would coast 30 (`lost_ticks`), the envelope
+    does not have to refuse anything — nothing is commanded while the camera is frozen, and the
+    servo converges once it is back."""
     reg = default_registry()
     spec = load_rig(RIGS / "projective_stage.yaml", reg)
     task_file = tmp_path / "t.yaml"
     task_file.write_text("task: t\ntree:\n  sequence:\n    children:\n"
                          "      - detect: {detector: cone_vertex, output: '{home}'}\n"
-                         "      - point_servo: {tool: forceps_tip, goal: '{home}'}\n")
+                         f"      - point_servo: {{tool: forceps_tip, goal: '{{home}}'{lost}}}\n")
     task = load_task(task_file, reg, spec.roles())
     log = []
 
@@ -428,6 +431,7 @@ def test_a_camera_frozen_mid_servo_stops_the_robot_which_waits_and_then_servos_o
     assert result.status == "succeeded", result.reason
     events = (result.run_dir / "events.jsonl").read_text()
     assert '"status": "HOLD", "message": "robot stopped: feature not seen by side' in events and "STALE" in events
+    assert "REFUSE" not in events
     stops = [t for kind, t in log if kind == "stop"]
     assert stops, "the robot was never stopped while the camera was frozen"
     held = range(stops[0], stops[0] + 10)           # stopped: no command until the frames are news

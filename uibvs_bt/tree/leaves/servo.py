@@ -37,7 +37,7 @@ class ImageServo(AxesLeaf):
         damping: float = Field(1e-3, ge=0, description="relative damping of the pseudo-inverse")
         max_reinits: int = Field(2, ge=0, description="Jacobian re-initialisations on stall/divergence")
         max_ticks: int = Field(3000, ge=1, description="tick budget")
-        lost_ticks: int = Field(3, ge=0, description="ticks a feature may be missing (coasting, see below) "
+        lost_ticks: int = Field(3, ge=0, description="ticks a feature may be missing (coasting) "
                                                      "before the robot is stopped to wait for it")
         wait_lost_ticks: int = Field(30, ge=0, description="ticks to wait, stopped, for a lost feature to "
                                                            "come back (a dropout, a frozen camera) before failing")
