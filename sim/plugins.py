@@ -20,6 +20,9 @@ from pydantic import BaseModel, ConfigDict, Field, PositiveInt
 
 from uibvs_bt.interfaces import Detection, Frame, RigContext, validate_params
 
+from .models.free_camera import COORDINATE_NAMES as CAMERA_AXES
+from .models.stage import CartesianStage
+from .models.ur10 import UR10Arm
 from .worlds.eye_in_hand import eye_in_hand_world
 from .worlds.projective import ProjectiveCamera, ProjectiveWorld, SimClock, stage_world
 from .worlds.screws import screwdriving_world
@@ -159,6 +162,7 @@ class ProjectiveParams(BaseModel):
 
 class ProjectiveStageRobot(WorldRobot):
     """Simulated micro stage (encoder counts) over a tray, with a cone and a blade (projective world)."""
+    coordinate_names = CartesianStage.coordinate_names          # known before build: validate checks axes
 
     class Params(ProjectiveParams):
         k1: float = Field(0.0, description="radial lens distortion k1 of both cameras")
@@ -173,6 +177,7 @@ class ProjectiveStageRobot(WorldRobot):
 
 class ProjectiveUR10Robot(ScrewdriverRobot):
     """Simulated UR10 (5-DoF tool coordinates, spin) over a platform with three screws (projective world)."""
+    coordinate_names = UR10Arm.coordinate_names
 
     class Params(ProjectiveParams):
         tool_speed_limits: ToolSpeedLimits = None
@@ -188,6 +193,7 @@ class ProjectiveUR10Robot(ScrewdriverRobot):
 
 class ProjectiveEyeInHandRobot(SimPlugin):
     """Simulated free camera over a 0.5 m square (Corke's 6-DoF eye-in-hand IBVS); reports increments only."""
+    coordinate_names = CAMERA_AXES
 
     settle_frames = 0            # the simulator renders a frame after it has moved the camera
 
@@ -230,6 +236,7 @@ class ProjectiveEyeInHandRobot(SimPlugin):
 
 class RenderedDissectorRobot(WorldRobot):
     """Rendered micro stage (encoder counts) with forceps, cone, blade and tray; cameras deliver images."""
+    coordinate_names = CartesianStage.coordinate_names
 
     class Params(BaseModel):
         model_config = ConfigDict(extra="forbid")
@@ -258,6 +265,7 @@ class RenderedDissectorRobot(WorldRobot):
 
 class RenderedUR10Robot(ScrewdriverRobot):
     """Rendered UR10 screwdriving cell (5-DoF tool coordinates, screwdriver spin, three screws); cameras deliver images."""
+    coordinate_names = UR10Arm.coordinate_names
 
     class Params(BaseModel):
         model_config = ConfigDict(extra="forbid")

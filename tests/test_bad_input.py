@@ -65,3 +65,28 @@ def test_files_that_are_no_task_are_located_errors_not_tracebacks(capsys, tmp_pa
 def test_an_endless_file_is_not_read_to_the_end(capsys):
     assert main(["run", "/dev/zero", "--quiet"]) == 2
     assert "larger than 8 MB" in capsys.readouterr().err
+
+
+def test_version_is_printed(capsys):
+    from uibvs_bt import __version__
+    with pytest.raises(SystemExit) as exit_:
+        main(["--version"])
+    assert exit_.value.code == 0 and capsys.readouterr().out.strip() == f"uibvs_bt {__version__}"
+
+
+def test_an_axis_the_robot_lacks_is_refused_by_validate_at_its_line(capsys, tmp_path):
+    """Robot plugins declare their axes on the class, so validate checks every axis a task names
+    (servo axes, stored axes, move targets and offsets) before anything is built or moved."""
+    rig = Path(__file__).resolve().parents[1] / "rigs" / "projective_stage.yaml"
+    task = tmp_path / "axes.yaml"
+    task.write_text(f"task: t\nrig: {rig}\ntree:\n  sequence:\n    children:\n"
+                    "      - detect: {detector: cone_vertex, output: '{home}'}\n"
+                    "      - point_servo: {tool: forceps_tip, goal: '{home}', axes: [x, q]}\n"
+                    "      - move_relative: {offset: {zz: 5}}\n"
+                    "      - store_joints: {label: home, axes: [w]}\n")
+    assert main(["validate", str(task)]) == 2
+    captured = capsys.readouterr()
+    err = captured.out + captured.err
+    assert f"{task}:7:" in err and "point_servo.axes: the rig has no robot axis 'q'" in err
+    assert f"{task}:8:" in err and "robot axis 'zz'" in err and "did you mean 'z'?" in err
+    assert f"{task}:9:" in err and "store_joints.axes: the rig has no robot axis 'w'" in err

@@ -9,6 +9,7 @@ import json
 import sys
 from pathlib import Path
 
+from . import __version__
 from .registry import KINDS, STUDIES, PluginError, Registry, default_registry
 from .rig import load_rig, parse_overrides
 from .runner import EXIT_INVALID, EXIT_OK, run_task
@@ -199,6 +200,7 @@ def cmd_study(args) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="uibvs", description=__doc__.splitlines()[0])
+    ap.add_argument("--version", action="version", version=f"uibvs_bt {__version__}")
     sub = ap.add_subparsers(dest="command", required=True)
 
     def include_opt(p):
@@ -235,7 +237,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("plugins", help="list registered leaves, robots, cameras, detectors")
     p.add_argument("--json", action="store_true")
-    p.add_argument("--markdown", action="store_true", help="reference tables (as in the README)")
+    p.add_argument("--markdown", action="store_true", help="reference tables (as in docs/plugins.md)")
     p.set_defaults(fn=cmd_plugins)
 
     p = sub.add_parser("schema", help="JSON Schema of the task format (from the registry)")

@@ -63,9 +63,16 @@ class RigSpec:
     envelope: EnvelopeSpec = field(default_factory=EnvelopeSpec)    # the safety envelope
     envelope_mark: Mark | None = None
     envelope_axis_marks: dict[str, Mark] = field(default_factory=dict)   # axis → where first named
+    # The robot's axis names when its plugin class declares `coordinate_names` (known before it is
+    # built, so `validate` checks the axes a task names); None when only the built robot knows.
+    robot_axes: tuple[str, ...] | None = None
 
     def roles(self) -> dict[str, set[str]]:
-        return {"cameras": set(self.cameras), "detectors": set(self.detectors)}
+        """What a task may name: cameras, detectors and, when known, the robot's axes."""
+        roles = {"cameras": set(self.cameras), "detectors": set(self.detectors)}
+        if self.robot_axes is not None:
+            roles["axes"] = set(self.robot_axes)
+        return roles
 
 
 def set_path(data: dict, dotted: str, value: Any) -> None:
@@ -197,8 +204,11 @@ def validate_rig(doc: dict, registry: Registry, path: Path | None, diags=None) -
     for section in (doc.get("envelope") or {}).values():
         for axis in section if isinstance(section, dict) else ():
             axis_marks.setdefault(str(axis), key_mark_of(section, axis))
+    declared = getattr(registry.get("robots", robot.plugin).factory, "coordinate_names", None)
+    axes = tuple(str(a) for a in declared) if isinstance(declared, (tuple, list)) else None
     return RigSpec(str(name), path, float(rate), robot, sections["cameras"], sections["detectors"],
-                   plain(doc), plain(task_params), envelope, mark_of(doc, "envelope", top), axis_marks)
+                   plain(doc), plain(task_params), envelope, mark_of(doc, "envelope", top), axis_marks,
+                   axes)
 
 
 def _envelope(doc: dict, top: Mark, robot: PluginBinding | None, registry: Registry,
@@ -245,6 +255,9 @@ def build_rig(spec: RigSpec, registry: Registry, seed: int | None = None) -> tup
     robot = make(spec.robot)
     if not isinstance(robot, Robot) and isinstance(robot, IncrementalRobot):
         robot = DeadReckoning(robot)          # it reports increments only: sum them
+    if spec.robot_axes is not None and tuple(robot.coordinate_names) != spec.robot_axes:
+        raise InvalidFile([Diagnostic(spec.robot.mark, f"robot: plugin {spec.robot.plugin!r} declares axes "
+                                      f"{list(spec.robot_axes)} but built {list(robot.coordinate_names)}")])
     cameras = {role: make(b) for role, b in spec.cameras.items()}
     detectors = {role: make(b) for role, b in spec.detectors.items()}
     ctx.role = None

@@ -74,6 +74,11 @@ def OptionalRoles(kind: str):
     return Annotated[Optional[list[str]], RoleRef(kind)]
 
 
+# Values by robot axis name, e.g. {z: -2000}: the names are checked against the rig's axes.
+AxisValues = Annotated[dict[str, float], RoleRef("axes")]
+OptionalAxisValues = Annotated[Optional[dict[str, float]], RoleRef("axes")]
+
+
 class LeafParams(BaseModel):
     """Base of every leaf's parameters: unknown parameters are errors, not silently ignored, and
     no number may be infinite or NaN (`.inf`, `1e309`): a tolerance or a step must be a value."""

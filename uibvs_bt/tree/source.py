@@ -236,6 +236,8 @@ def type_label(f) -> str:
         if hasattr(m, "direction") and hasattr(m, "type_name"):
             return f"key {m.direction}: {m.type_name}"
         if hasattr(m, "kind") and not callable(m):
+            if m.kind == "axes":
+                return "robot axes" if "list" in str(f.annotation) else "robot axis"
             return f"{m.kind[:-1]} role" + ("s" if "list" in str(f.annotation) else "")
     return annotation_label(f.annotation)
 

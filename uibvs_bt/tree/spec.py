@@ -490,16 +490,17 @@ class TaskLoader:
             return
         for fname, ref in roles_of(model).items():
             value = getattr(params, fname, None)
-            if value is None:
+            if value is None or ref.kind not in self.rig_roles:      # e.g. axes the rig cannot tell
                 continue
-            known = self.rig_roles.get(ref.kind, set())
-            values = value if isinstance(value, list) else [value]
+            known = self.rig_roles[ref.kind]
+            values = list(value) if isinstance(value, (list, dict)) else [value]    # a dict: by its keys
             raw = body.get(fname)
             for i, v in enumerate(values):
                 if v not in known:
                     hint = did_you_mean(str(v), known)
-                    where = mark_of(raw, i) if isinstance(raw, LList) else mark_of(body, fname)
-                    self._err(where, f"{what}.{fname}: the rig has no {ref.kind[:-1]} {v!r}",
+                    where = (mark_of(raw, i) if isinstance(raw, LList) else
+                             key_mark_of(raw, v) if isinstance(raw, LDict) else mark_of(body, fname))
+                    self._err(where, f"{what}.{fname}: the rig has no {ROLE_NOUN[ref.kind]} {v!r}",
                               expected=", ".join(sorted(known)) or f"no {ref.kind}", found=repr(v),
                               hint=f"did you mean {hint!r}?" if hint else None)
 
@@ -657,6 +658,9 @@ def task_rig_file(task_file) -> Path | None:
     doc, _ = load_yaml_file(task_file)         # the same bounded, checked read as the task's own
     rig = doc.get("rig") if isinstance(doc, dict) else None
     return task_file.parent / rig if isinstance(rig, str) else None
+
+
+ROLE_NOUN = {"cameras": "camera", "detectors": "detector", "axes": "robot axis"}
 
 
 def load_task(path, registry: Registry, rig_roles=None, overrides=None, include_path=None,

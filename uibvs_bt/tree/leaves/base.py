@@ -107,7 +107,7 @@ class ServoParams(LeafParams):
     """Parameters shared by the servo leaves and init_jacobian."""
 
     tool: Role("detectors") = Field(description="detector role of the tool feature, e.g. forceps_tip")
-    axes: Optional[list[str]] = Field(None, description="robot axes to move (default: all)")
+    axes: OptionalRoles("axes") = Field(None, description="robot axes to move (default: all)")
     cameras: OptionalRoles("cameras") = Field(None, description="cameras to use (default: all)")
     probe_step: Optional[Step] = Field(
         None, description="central-difference step per axis in robot units "

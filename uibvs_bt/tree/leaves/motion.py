@@ -11,7 +11,7 @@ from pydantic import Field
 from ...interfaces import UnitConversions
 from ...safety import EnvelopeRefusal
 from ..context import Coordinates
-from ..ports import LeafParams, OptionalIn, OptionalOut
+from ..ports import AxisValues, LeafParams, OptionalAxisValues, OptionalIn, OptionalOut, OptionalRoles
 from .base import AxesLeaf, Leaf
 
 
@@ -20,7 +20,7 @@ class StoreJoints(AxesLeaf):
 
     class Params(LeafParams):
         label: str = Field(description="name of the stored result, e.g. home")
-        axes: Optional[list[str]] = Field(None, description="coordinates to store (default: all)")
+        axes: OptionalRoles("axes") = Field(None, description="coordinates to store (default: all)")
         output: OptionalOut("coordinates") = Field(None, description="also write them to this key")
         settle_timeout_s: float = Field(10.0, gt=0, description="wait at most this for the robot to settle")
 
@@ -100,9 +100,9 @@ class MoveTo(_Move):
     """Move to absolute coordinates, or to a stored/blackboard position plus an offset."""
 
     class Params(LeafParams):
-        target: Optional[dict[str, float]] = Field(None, description="absolute coordinates by axis name")
+        target: OptionalAxisValues = Field(None, description="absolute coordinates by axis name")
         start: OptionalIn("coordinates") = Field(None, description="start from these coordinates (a key)")
-        offset: dict[str, float] = Field(default_factory=dict, description="added after target/start")
+        offset: AxisValues = Field(default_factory=dict, description="added after target/start")
         timeout_s: float = Field(60.0, gt=0, description="fail if not arrived by then")
 
     def check_rig(self) -> None:
@@ -122,7 +122,7 @@ class MoveRelative(_Move):
     """Move by an offset from where the robot is when the leaf starts."""
 
     class Params(LeafParams):
-        offset: dict[str, float] = Field(description="offset per axis name, robot units")
+        offset: AxisValues = Field(description="offset per axis name, robot units")
         timeout_s: float = Field(60.0, gt=0, description="fail if not arrived by then")
 
     def check_rig(self) -> None:
