@@ -1,20 +1,26 @@
-"""The README's Python examples run as written (a README that lies is a bug)."""
+"""The Python, task and rig examples of README.md and docs/*.md run and validate as written (a
+README that lies is a bug), and docs/plugins.md's plugin reference is generated from the registry."""
 import pathlib
 import re
 
-README = pathlib.Path(__file__).resolve().parents[1] / "README.md"
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+README = ROOT / "README.md"
+DOCS = ROOT / "docs"
+PAGES = [README] + sorted(DOCS.glob("*.md"))
 
 
 def test_readme_python_examples_run(capsys):
-    blocks = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
-    assert blocks, "README has no python example"
-    for code in blocks:
-        exec(compile(code, str(README), "exec"), {})
+    ran = 0
+    for page in PAGES:
+        for code in re.findall(r"```python\n(.*?)```", page.read_text(), flags=re.S):
+            exec(compile(code, str(page), "exec"), {})
+            ran += 1
+    assert ran, "README.md and docs/*.md have no python example"
     assert "Outcome.CONVERGED" in capsys.readouterr().out
 
 
-def _yaml_block_after(heading: str) -> str:
-    text = README.read_text()
+def _yaml_block_after(page: pathlib.Path, heading: str) -> str:
+    text = page.read_text()
     section = text[text.index(heading):]
     return re.search(r"```yaml\n(.*?)```", section, flags=re.S).group(1)
 
@@ -22,10 +28,10 @@ def _yaml_block_after(heading: str) -> str:
 def test_readme_plugin_reference_is_generated_from_the_registry():
     from uibvs_bt.registry import default_registry
     from uibvs_bt.tree.schema import plugins_markdown
-    text = README.read_text()
+    text = (DOCS / "plugins.md").read_text()
     section = re.search(r"<!-- plugins:begin -->\n(.*?)<!-- plugins:end -->", text, flags=re.S).group(1)
     assert section == plugins_markdown(default_registry()), \
-        "README plugin reference is stale: regenerate it with `uibvs plugins --markdown`"
+        "docs/plugins.md plugin reference is stale: regenerate it with `uibvs plugins --markdown`"
 
 
 def test_readme_task_and_rig_examples_validate(tmp_path):
@@ -34,10 +40,10 @@ def test_readme_task_and_rig_examples_validate(tmp_path):
     from uibvs_bt.tree.spec import load_task
     reg = default_registry()
     rig_file = tmp_path / "rig.yaml"
-    rig_file.write_text(_yaml_block_after("### Rig file"))
+    rig_file.write_text(_yaml_block_after(DOCS / "rigs.md", "## Rig file format"))
     rig = load_rig(rig_file, reg)
     task_file = tmp_path / "task.yaml"
-    task_file.write_text(_yaml_block_after("### Task file"))
-    full_rig = load_rig(README.parent / "rigs" / "projective_stage.yaml", reg)
+    task_file.write_text(_yaml_block_after(DOCS / "tasks.md", "## Task file format"))
+    full_rig = load_rig(ROOT / "rigs" / "projective_stage.yaml", reg)
     task = load_task(task_file, reg, full_rig.roles())
     assert task.name == "calibrate_points" and rig.name == "projective_stage"

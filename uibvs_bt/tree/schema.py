@@ -1,5 +1,5 @@
 """JSON Schema of the task format, generated from the registry (never hand-written), and the
-Markdown reference of leaves and plugins that the README embeds."""
+Markdown reference of leaves and plugins that docs/plugins.md embeds."""
 from __future__ import annotations
 
 import copy
