@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from uibvs_bt.cli import main
+from uibvs_bt.tree.source import InvalidFile
 
 ROOT = Path(__file__).resolve().parents[1]
 TASK = str(ROOT / "tasks" / "calibrate_points.yaml")
@@ -90,3 +91,50 @@ def test_an_axis_the_robot_lacks_is_refused_by_validate_at_its_line(capsys, tmp_
     assert f"{task}:7:" in err and "point_servo.axes: the rig has no robot axis 'q'" in err
     assert f"{task}:8:" in err and "robot axis 'zz'" in err and "did you mean 'z'?" in err
     assert f"{task}:9:" in err and "store_joints.axes: the rig has no robot axis 'w'" in err
+
+
+def test_a_task_copied_away_from_its_rig_says_where_and_what_to_do(capsys, tmp_path):
+    src = Path(__file__).resolve().parents[1] / "tasks" / "calibrate_points.yaml"
+    copy = tmp_path / "copy.yaml"
+    copy.write_text(src.read_text())
+    line = next(i for i, x in enumerate(src.read_text().splitlines(), 1) if x.startswith("rig:"))
+    for argv in (["validate", str(copy)], ["run", str(copy), "--out", str(tmp_path / "runs")]):
+        assert main(argv) == 2
+        captured = capsys.readouterr()
+        err = captured.out + captured.err
+        assert f"{copy}:{line}:" in err and "not found" in err and "--rig" in err
+
+
+def test_a_top_level_list_is_located_where_it_starts_in_words(capsys, tmp_path):
+    bad = tmp_path / "list.yaml"
+    bad.write_text("# a comment first\n\n- a\n- b\n")
+    assert main(["validate", str(bad)]) == 2
+    out = capsys.readouterr().out
+    assert f"{bad}:3:1: error: a task file must be a mapping" in out and "found a list" in out
+    assert "LList" not in out
+
+
+def test_an_unknown_parameter_reference_is_reported_once(capsys, tmp_path):
+    task = tmp_path / "typo.yaml"
+    task.write_text("task: t\nparams:\n  speed: 5\ntree:\n  wait: {seconds: \"${sped}\"}\n")
+    assert main(["validate", str(task)]) == 2
+    out = capsys.readouterr().out.strip().splitlines()
+    assert out == [f"{task}:5:19: error: unknown parameter ${{sped}} (expected speed, found ${{sped}}); "
+                   f"did you mean ${{speed}}?"]
+
+
+def test_yaml_merge_keys_are_supported_and_explicit_keys_win(tmp_path):
+    from uibvs_bt.registry import default_registry
+    from uibvs_bt.tree.spec import load_task
+    task = tmp_path / "merge.yaml"
+    task.write_text("task: t\ntree:\n  sequence:\n    children:\n"
+                    "      - wait: &w {seconds: 1, name: first}\n"
+                    "      - wait: {<<: *w, name: second}\n"
+                    "      - wait: {<<: [*w], seconds: 2}\n")
+    spec = load_task(task, default_registry())
+    waits = spec.root.children
+    assert [(w.name, w.params.seconds) for w in waits] == [("first", 1.0), ("second", 1.0), ("first", 2.0)]
+    bad = tmp_path / "bad_merge.yaml"
+    bad.write_text("task: t\ntree:\n  wait: {<<: 5, seconds: 1}\n")
+    with pytest.raises(InvalidFile, match=r"bad_merge.yaml:3:14: error: a merge key '<<' takes a mapping"):
+        load_task(bad, default_registry())

@@ -95,7 +95,11 @@ def cmd_validate(args) -> int:
         task_file = Path(name)
         diags: list[Diagnostic] = []
         rig = None
-        rig_file = _rig_path(args, task_file)
+        try:
+            rig_file = _rig_path(args, task_file)
+        except InvalidFile as exc:              # the task's rig: names a missing file
+            diags += exc.diagnostics
+            rig_file = None
         if rig_file is not None:
             try:
                 rig = load_rig(rig_file, reg)

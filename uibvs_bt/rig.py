@@ -114,7 +114,9 @@ def load_rig(path: Path | str, registry: Registry, overrides: dict[str, Any] | N
     if doc is None:
         raise InvalidFile(diags)
     if not isinstance(doc, LDict):
-        raise InvalidFile([Diagnostic(Mark(str(path), 1, 1), "a rig file must be a mapping")])
+        raise InvalidFile([Diagnostic(getattr(doc, "mark", Mark(str(path), 1, 1)), "a rig file must be a mapping",
+                                      expected="rig:, robot:, cameras:, …",
+                                      found="a list" if isinstance(doc, list) else f"a single value ({doc!r})")])
     for dotted, value in (overrides or {}).items():
         set_path(doc, dotted, value)
     return validate_rig(doc, registry, path, diags)

@@ -121,7 +121,11 @@ def _convert(node: yaml.Node, file: str, diags: list[Diagnostic], budget: _Budge
     if isinstance(node, yaml.MappingNode):
         out = LDict()
         out.mark, out.key_marks, out.value_marks = _mark(file, node.start_mark), {}, {}
+        merged: list[LDict] = []
         for key_node, value_node in node.value:
+            if key_node.tag == MERGE_TAG:          # `<<: *anchor` (or a list of them)
+                merged += _merge_sources(value_node, key_node, file, diags, budget, depth)
+                continue
             key = _convert(key_node, file, diags, budget, depth + 1)
             if not isinstance(key, (str, int, float, bool)) or key is None:
                 diags.append(Diagnostic(_mark(file, key_node.start_mark), "mapping keys must be plain scalars",
@@ -134,6 +138,12 @@ def _convert(node: yaml.Node, file: str, diags: list[Diagnostic], budget: _Budge
             out[key] = _convert(value_node, file, diags, budget, depth + 1)
             out.key_marks[key] = _mark(file, key_node.start_mark)
             out.value_marks[key] = _mark(file, value_node.start_mark)
+        for source in merged:                       # keys written here win; earlier merges win
+            for key, value in source.items():
+                if key not in out:
+                    out[key] = value
+                    out.key_marks[key] = source.key_marks[key]
+                    out.value_marks[key] = source.value_marks[key]
         return out
     if isinstance(node, yaml.SequenceNode):
         out = LList(_convert(n, file, diags, budget, depth + 1) for n in node.value)
@@ -153,6 +163,21 @@ def _convert(node: yaml.Node, file: str, diags: list[Diagnostic], budget: _Budge
 
 
 _SCALARS = yaml.constructor.SafeConstructor()
+MERGE_TAG = "tag:yaml.org,2002:merge"
+
+
+def _merge_sources(value_node: yaml.Node, key_node: yaml.Node, file: str, diags: list[Diagnostic],
+                   budget: _Budget, depth: int) -> list:
+    """The mappings a merge key `<<` names: one mapping, or a list of them (YAML 1.1 merge)."""
+    nodes = value_node.value if isinstance(value_node, yaml.SequenceNode) else [value_node]
+    sources = []
+    for n in nodes:
+        if not isinstance(n, yaml.MappingNode):
+            diags.append(Diagnostic(_mark(file, n.start_mark), "a merge key '<<' takes a mapping or a list of "
+                                    "mappings", expected="<<: *anchor", found=n.tag.rsplit(":", 1)[-1]))
+            continue
+        sources.append(_convert(n, file, diags, budget, depth + 1))
+    return sources
 
 
 def parse_yaml(text: str, file: str) -> tuple[Any, list[Diagnostic]]:

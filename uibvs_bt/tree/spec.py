@@ -237,6 +237,7 @@ class TaskLoader:
         self.rig_roles = rig_roles
         self.include_path = search_path(include_path)
         self.diags: list[Diagnostic] = []
+        self._unresolved: set[Mark] = set()       # where an unknown ${param} was reported
         self.subtrees: dict[str, _Subtree] = {}
         self._task_env: dict = {}
         self._task_marks: dict = {}     # task parameter → where its value was written
@@ -301,8 +302,8 @@ class TaskLoader:
         if doc is None:
             return None
         if not isinstance(doc, LDict):
-            self._err(Mark(str(path), 1, 1), "a task file must be a mapping", expected="task:, tree:, …",
-                      found=type(doc).__name__)
+            self._err(getattr(doc, "mark", Mark(str(path), 1, 1)), "a task file must be a mapping",
+                      expected="task:, tree:, …", found=_kind_of(doc))
             return None
         for key in doc:
             if key not in TASK_KEYS:
@@ -426,6 +427,7 @@ class TaskLoader:
                 self._err(mark, f"unknown parameter ${{{ref}}}", expected=", ".join(env) or "no parameters",
                           found=f"${{{ref}}}", hint=f"did you mean ${{{hint}}}?" if hint else None)
             if unknown:
+                self._unresolved.add(mark)         # reported once: not again as a bad value
                 return value
             if whole:
                 return env[whole.group(1)]
@@ -481,7 +483,7 @@ class TaskLoader:
             return name, model.model_validate(data)
         except ValidationError as exc:
             diags, bad = pydantic_diagnostics(exc, model, body, nmark, ntype)
-            self.diags.extend(diags)
+            self.diags.extend(d for d in diags if d.mark not in self._unresolved)
             ok = {k: v for k, v in data.items() if k in model.model_fields and k not in bad}
             return name, model.model_construct(**ok)
 
@@ -653,11 +655,28 @@ class TaskLoader:
 
 def task_rig_file(task_file) -> Path | None:
     """The default rig a task file names (`rig:`, relative to the file), read without validating
-    the task (the rig is needed first: its roles check the task); None if it names none."""
+    the task (the rig is needed first: its roles check the task); None if it names none. A rig
+    file that does not exist is an InvalidFile at the task's `rig:` line."""
     task_file = Path(task_file)
     doc, _ = load_yaml_file(task_file)         # the same bounded, checked read as the task's own
     rig = doc.get("rig") if isinstance(doc, dict) else None
-    return task_file.parent / rig if isinstance(rig, str) else None
+    if not isinstance(rig, str):
+        return None
+    path = task_file.parent / rig
+    if not path.is_file():
+        raise InvalidFile([Diagnostic(mark_of(doc, "rig"), f"rig file {rig!r} not found (resolved to {path.resolve()}; "
+                                      f"a task's rig: is relative to the task file's folder)",
+                                      hint="pass --rig FILE, or fix the path in the task")])
+    return path
+
+
+def _kind_of(value) -> str:
+    """What a YAML value is, in a user's words."""
+    if isinstance(value, list):
+        return "a list"
+    if isinstance(value, dict):
+        return "a mapping"
+    return f"a single value ({value!r})"
 
 
 ROLE_NOUN = {"cameras": "camera", "detectors": "detector", "axes": "robot axis"}
