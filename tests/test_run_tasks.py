@@ -218,3 +218,32 @@ tree:
     assert any(e["node"] == "point_servo" and e["status"] == "INVALID" for e in events)
     assert stops, "the halted servo did not stop the robot"
     assert 1.0 < result.sim_time_s < 2.0
+
+
+def test_progress_piped_into_a_log_is_plain_periodic_lines_and_quiet_is_silent():
+    """No carriage returns in a log: one plain line per period; a terminal gets rich's live line."""
+    import io
+    from uibvs_bt.runner import Progress
+    log = io.StringIO()
+    bar = Progress(log, plain_every_s=0.0)
+    for tick in range(1, 4):
+        bar.update(tick, tick / 30, "servo home", 3.2 / tick)
+    bar.close()
+    lines = log.getvalue().splitlines()
+    assert "\r" not in log.getvalue() and len(lines) == 3
+    assert lines[0].startswith("tick 1  sim 0.03 s") and "servo home  error 3.20 px" in lines[0]
+    slow = io.StringIO()
+    bar = Progress(slow)                      # piped, default period: the first update only
+    for tick in range(1, 50):
+        bar.update(tick, tick / 30, "servo home", None)
+    assert len(slow.getvalue().splitlines()) == 1 and "error -" in slow.getvalue()
+    Progress(None).update(1, 0.0, "x", 1.0)  # --quiet: nothing, no error
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+    tty = Terminal()
+    bar = Progress(tty, every_s=0.0)
+    bar.update(1, 0.0, "servo home", 1.5)
+    bar.close()
+    assert "servo home" in tty.getvalue() and "error 1.50 px" in tty.getvalue()

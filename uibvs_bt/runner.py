@@ -80,29 +80,44 @@ def _vec(x) -> list[float] | None:
 
 
 class Progress:
-    """One live status line: active leaf, feature error, tick rate."""
+    """Progress of a run for people: on a terminal one live line (rich) with the active leaf, its
+    feature error, simulated and elapsed time and the tick rate; piped into a file or a log, a plain
+    line every `plain_every_s` seconds (no carriage returns); nothing when `stream` is None."""
 
-    def __init__(self, stream: TextIO | None, every_s: float = 0.25):
-        self.stream, self.every_s = stream, every_s
+    def __init__(self, stream: TextIO | None, every_s: float = 0.25, plain_every_s: float = 10.0):
+        self.stream = stream
+        self.live = bool(stream is not None and getattr(stream, "isatty", lambda: False)())
+        self.every_s = every_s if self.live else plain_every_s
         self._last = 0.0
         self._t0 = time.monotonic()
+        self._live = None
 
     def update(self, tick: int, sim_t: float, leaf: str, error_px, error_deg=None) -> None:
         now = time.monotonic()
         if self.stream is None or now - self._last < self.every_s:
             return
         self._last = now
-        rate = tick / max(now - self._t0, 1e-9)
-        err = (f"{error_px:8.2f} px " if error_px is not None else
-               f"{error_deg:8.3f} deg" if error_deg is not None else "     -      ")
-        self.stream.write(f"\r[tick {tick:6d}  t={sim_t:7.2f} s] {leaf[:38]:<38} error {err}  "
-                          f"{rate:6.0f} ticks/s")
-        self.stream.flush()
+        elapsed = now - self._t0
+        err = (f"{error_px:.2f} px" if error_px is not None else
+               f"{error_deg:.3f} deg" if error_deg is not None else "-")
+        text = (f"tick {tick}  sim {sim_t:.2f} s  elapsed {elapsed:.0f} s  {tick / max(elapsed, 1e-9):.0f} ticks/s"
+                f"  {leaf[:40]}  error {err}")
+        if not self.live:
+            self.stream.write(text + "\n")
+            self.stream.flush()
+            return
+        if self._live is None:
+            from rich.console import Console
+            from rich.live import Live
+            self._live = Live(console=Console(file=self.stream, highlight=False), auto_refresh=False,
+                              transient=False)
+            self._live.start()
+        self._live.update(text, refresh=True)
 
     def close(self) -> None:
-        if self.stream is not None and self._last:
-            self.stream.write("\n")
-            self.stream.flush()
+        if self._live is not None:
+            self._live.stop()
+            self._live = None
 
 
 class TaskRun:
