@@ -249,3 +249,21 @@ def test_damaged_last_line_is_skipped(tmp_path):
         f.write('{"time_s": 1.0, "no')
     run = load_run(tmp_path / "run")
     assert run.n_ticks == 3 and run.skipped_rows == 1 and len(run.events) == 1
+
+
+def test_report_on_a_folder_of_runs_lists_them(capsys, tmp_path):
+    from pathlib import Path
+    from uibvs_bt.cli import main
+    task = str(Path(__file__).resolve().parents[1] / "tasks" / "calibrate_points.yaml")
+    for seed in (1, 2):
+        main(["run", task, "--seed", str(seed), "--out", str(tmp_path), "--quiet", "--max-ticks", "5"])
+    capsys.readouterr()
+    assert main(["report", str(tmp_path)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0].split() == ["run", "started", "status", "task", "rig", "result"]
+    rows = [x for x in lines[1:] if x.strip()]
+    assert len(rows) == 2 and all("failed" in r and "calibrate_points.yaml" in r and "tick budget" in r
+                                  for r in rows)
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    assert main(["report", str(empty)]) == 2

@@ -173,8 +173,13 @@ def cmd_report(args) -> int:
     from .record.plots import make_plots
     run_dir = Path(args.run_dir)
     if not (run_dir / "result.yaml").is_file():
-        print(f"{run_dir}: not a run folder (no result.yaml)", file=sys.stderr)
-        return EXIT_INVALID
+        runs = sorted(p.parent for p in run_dir.glob("*/result.yaml")) if run_dir.is_dir() else []
+        if not runs:
+            print(f"{run_dir}: not a run folder (no result.yaml) and holds none", file=sys.stderr)
+            return EXIT_INVALID
+        from .record import runs_table
+        runs_table(runs, sys.stdout)
+        return EXIT_OK
     print(summarize(run_dir))
     if args.plots:
         for p in make_plots(run_dir):

@@ -6,10 +6,10 @@ importing the recorder does not pay for matplotlib.
 """
 from .layout import EVENTS_FILE, FINAL_STATUSES, GROUND_TRUTH_FILE, RESULT_FILE, TICKS_FILE
 from .reader import RunData, load_run
-from .report import reproduce_command, summarize
+from .report import reproduce_command, runs_table, summarize
 from .writer import RunRecorder, new_run_dir
 
-__all__ = ["new_run_dir", "RunRecorder", "RunData", "load_run", "summarize", "reproduce_command", "make_plots",
+__all__ = ["new_run_dir", "RunRecorder", "RunData", "load_run", "summarize", "reproduce_command", "runs_table", "make_plots",
            "RESULT_FILE", "TICKS_FILE", "EVENTS_FILE", "GROUND_TRUTH_FILE", "FINAL_STATUSES"]
 
 

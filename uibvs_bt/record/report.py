@@ -8,7 +8,7 @@ from typing import Any
 
 from .reader import load_run
 
-__all__ = ["summarize", "reproduce_command"]
+__all__ = ["summarize", "reproduce_command", "runs_table"]
 
 
 def _truth_for(label: str, points: dict) -> tuple[str, dict] | None:
@@ -109,3 +109,30 @@ def summarize(run_dir: Path | str) -> str:
         if found is not None:
             lines.extend(_truth_lines(values, units, *found))
     return "\n".join(lines)
+
+
+def runs_table(run_dirs: list[Path], stream) -> None:
+    """One row per run folder — when, status, task, rig, what it stored or why it stopped — as a
+    rich table (plain text when `stream` is not a terminal)."""
+    import yaml
+    from rich.console import Console
+    from rich.table import Table
+    table = Table(box=None, header_style="bold", pad_edge=False)
+    for col in ("run", "started", "status", "task", "rig", "result"):
+        table.add_column(col, overflow="fold")
+    for run_dir in run_dirs:
+        def read(name: str) -> dict:
+            try:
+                data = yaml.safe_load((run_dir / name).read_text())
+            except (OSError, yaml.YAMLError):
+                return {}
+            return data if isinstance(data, dict) else {}
+        meta, result = read("meta.yaml"), read("result.yaml")
+        stored = result.get("stored") or {}
+        outcome = (f"stored {', '.join(stored)}" if stored else "") if result.get("status") == "succeeded" \
+            else str(result.get("reason") or "")
+        table.add_row(run_dir.name, str(meta.get("start_time", "?"))[:19].replace("T", " "),
+                      str(result.get("status", "?")), Path(str(meta.get("task_file", "?"))).name,
+                      Path(str(meta.get("rig_file", "?"))).name, outcome[:80])
+    Console(file=stream, highlight=False, width=None if getattr(stream, "isatty", lambda: False)() else 160
+            ).print(table)
