@@ -92,10 +92,10 @@ def test_full_synthetic_run(tmp_path):
     text = summarize(run_dir)
     assert "status:   succeeded" in text and "ticks:    40" in text
     assert "home: x=100 counts, y=7 counts, z=20 counts" in text
-    # stored - truth: dx = +1.5, dy = 0, dz = -4, norm = sqrt(1.5^2 + 16)
-    assert "dx=+1.5 counts" in text and "dy=+0 counts" in text and "dz=-4 counts" in text
-    assert f"|d|={math.hypot(1.5, 4.0):.6g}" in text
-    assert text.count("stored - truth") == 1   # "corner" has no truth
+    # stored - truth: dx = +1.5, dy = 0, dz = -4, norm = sqrt(1.5^2 + 16), 3 significant digits
+    assert f"stored - truth[home]: distance {math.hypot(1.5, 4.0):.3g} counts (x +1.5, y +0, z -4)" in text
+    assert text.count("stored - truth") == 1   # "corner" has no truth, and the summary says so
+    assert "no ground truth for: corner (truth is matched by the stored label" in text
 
 
 def test_keyboard_interrupt_mid_run_keeps_everything(tmp_path):

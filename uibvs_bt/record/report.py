@@ -42,28 +42,39 @@ def reproduce_command(meta: dict) -> str | None:
     return shlex.join(kept + ["--seed", str(seed)])
 
 
-def _truth_lines(values: dict, units: dict, truth_label: str, truth: dict | None) -> list[str]:
-    """A stored result against the simulation's truth: the differences per axis and their norm;
-    axes whose units differ are named, not compared."""
-    lines = []
+def _truth_lines(values: dict, units: dict, truth_label: str, truth: dict | None,
+                 converted: dict | None = None) -> list[str]:
+    """A stored result against the simulation's truth, for people: the error per axis grouped by
+    unit — lengths as one distance, angles as one angle, never mixed — in the robot's user units
+    (counts also in mm when the run converted them), 3 significant digits. Axes whose units
+    differ from the truth's are named, not compared."""
     t_vals = (truth or {}).get("values") or {}
     t_units = (truth or {}).get("units") or {}
-    diffs, notes = [], []
+    conv_vals = (converted or {}).get("values") or {}
+    conv_units = (converted or {}).get("units") or {}
+    groups: dict[str, list[tuple[str, float]]] = {}
+    notes = []
     for k, v in values.items():
         if k not in t_vals:
             continue
         u, tu = units.get(k, ""), t_units.get(k, "")
         if u and tu and u != tu:
-            notes.append(f"{k}: units differ ({u} vs {tu}), not compared")
+            notes.append(f"    {k}: units differ ({u} vs {tu}), not compared")
             continue
-        diffs.append((k, float(v) - float(t_vals[k]), u or tu))
-    if diffs:
-        norm = math.sqrt(sum(d * d for _, d, _ in diffs))
-        dtxt = ", ".join(f"d{k}={d:+.6g} {u}".rstrip() for k, d, u in diffs)
-        lines.append(f"    stored - truth[{truth_label}]: {dtxt}; |d|={norm:.6g}")
-    for n in notes:
-        lines.append(f"    {n}")
-    return lines
+        d = float(v) - float(t_vals[k])
+        unit = u or tu
+        if k in conv_vals and float(v) != 0.0:        # e.g. counts -> mm, by the run's own factor
+            groups.setdefault(conv_units.get(k, unit), []).append((k, d * float(conv_vals[k]) / float(v)))
+        else:
+            groups.setdefault(unit, []).append((k, d))
+    parts = []
+    for unit, diffs in groups.items():
+        norm = math.sqrt(sum(d * d for _, d in diffs))
+        what = "angle" if unit in ("deg", "rad") else "distance" if len(diffs) > 1 else "error"
+        axes = ", ".join(f"{k} {d:+.3g}" for k, d in diffs)
+        parts.append(f"{what} {norm:.3g} {unit} ({axes})".replace("  ", " "))
+    lines = [f"    stored - truth[{truth_label}]: " + "; ".join(parts)] if parts else []
+    return lines + notes
 
 
 def summarize(run_dir: Path | str) -> str:
@@ -107,7 +118,11 @@ def summarize(run_dir: Path | str) -> str:
         lines.append(f"  {label}: {vals}{when}")
         found = _truth_for(label, points)
         if found is not None:
-            lines.extend(_truth_lines(values, units, *found))
+            lines.extend(_truth_lines(values, units, *found, converted=entry.get("converted")))
+    unmatched = [label for label in stored if _truth_for(label, points) is None]
+    if points and unmatched:
+        lines.append(f"no ground truth for: {', '.join(unmatched)} (truth is matched by the stored label: "
+                     f"this simulation knows {', '.join(points)})")
     return "\n".join(lines)
 
 
