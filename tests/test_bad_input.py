@@ -138,3 +138,15 @@ def test_yaml_merge_keys_are_supported_and_explicit_keys_win(tmp_path):
     bad.write_text("task: t\ntree:\n  wait: {<<: 5, seconds: 1}\n")
     with pytest.raises(InvalidFile, match=r"bad_merge.yaml:3:14: error: a merge key '<<' takes a mapping"):
         load_task(bad, default_registry())
+
+
+def test_show_lists_decorator_parameters_and_says_what_it_leaves_out(capsys, tmp_path):
+    task = tmp_path / "dec.yaml"
+    task.write_text("task: t\ntree:\n  retry:\n    attempts: 3\n    child:\n      timeout:\n        seconds: 5\n"
+                    "        child:\n          wait: {seconds: 1}\n")
+    assert main(["show", str(task)]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[:3] == ["retry  attempts=3", "  - timeout  seconds=5.0", "    - wait  seconds=1.0"]
+    assert "--defaults" in out[3]
+    assert main(["show", str(task), "--defaults"]) == 0
+    assert "--defaults" not in capsys.readouterr().out

@@ -225,6 +225,12 @@ def _problems_of(command: str) -> list[str]:
         tokens = shlex.split(command, comments=True)
     except ValueError as exc:
         return [f"cannot split: {exc}"]
+    for i, tok in enumerate(tokens):              # a pipe or redirection ends this command
+        if tok in ("|", "\\|", ">", ">>", "&&", ";", "2>&1"):
+            tokens = tokens[:i]
+            break
+    if not tokens:
+        return []
     if tokens[0] == "uibvs":
         subs = _cli_subparsers()
         if len(tokens) < 2 or tokens[1].startswith("-"):

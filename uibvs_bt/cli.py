@@ -130,7 +130,12 @@ def cmd_show(args) -> int:
     except InvalidFile as exc:
         _print_diags(exc.diagnostics)
         return EXIT_INVALID
-    print(render_dot(task.root) if args.dot else render_text(task.root))
+    if args.dot:
+        print(render_dot(task.root))
+    else:
+        print(render_text(task.root, defaults=args.defaults))
+        if not args.defaults:
+            print("(parameters at their default values are not shown: uibvs show --defaults lists them)")
     return EXIT_OK
 
 
@@ -240,7 +245,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("show", help="print a task's tree as text or Graphviz dot")
     p.add_argument("task")
-    p.add_argument("--dot", action="store_true")
+    p.add_argument("--dot", action="store_true", help="Graphviz dot (render it: uibvs show TASK --dot | "
+                                                      "dot -Tsvg > tree.svg; dot is in the graphviz package)")
+    p.add_argument("--defaults", action="store_true", help="also list parameters at their default values")
     include_opt(p)
     p.set_defaults(fn=cmd_show)
 

@@ -91,16 +91,18 @@ def build_tree(task: TaskSpec, registry: Registry, ctx: RunContext) -> py_trees.
     return root
 
 
-def render_text(node: NodeSpec, indent: int = 0) -> str:
-    """The tree as indented text (for `uibvs show`)."""
+def render_text(node: NodeSpec, indent: int = 0, defaults: bool = False) -> str:
+    """The tree as indented text (for `uibvs show`): every node with its parameters — leaves,
+    composites and decorators alike — those at their default values only with `defaults`."""
     label = node.type if node.name == node.type else f"{node.type} \"{node.name}\""
     extra = ""
-    if node.kind == "leaf":
-        fields = node.params.model_dump(exclude_defaults=True, mode="json")
+    if node.params is not None:
+        fields = node.params.model_dump(exclude_defaults=not defaults, mode="json")
+        fields = {k: v for k, v in fields.items() if k not in ("name", "child", "children")}
         extra = "  " + ", ".join(f"{k}={v}" for k, v in fields.items()) if fields else ""
     lines = ["  " * indent + ("- " if indent else "") + label + extra]
     for c in node.children:
-        lines.append(render_text(c, indent + 1))
+        lines.append(render_text(c, indent + 1, defaults))
     return "\n".join(lines)
 
 
