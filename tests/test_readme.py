@@ -47,3 +47,23 @@ def test_readme_task_and_rig_examples_validate(tmp_path):
     full_rig = load_rig(ROOT / "rigs" / "projective_stage.yaml", reg)
     task = load_task(task_file, reg, full_rig.roles())
     assert task.name == "calibrate_points" and rig.name == "projective_stage"
+
+
+def test_the_example_detector_plugin_finds_the_blade_in_the_shipped_scene():
+    """docs/plugins.md's example plugin works as written: on the rendered dissector scene it finds
+    the magenta blade plate in both cameras, straight below the blade_centre detector's point."""
+    from uibvs_bt.registry import default_registry
+    from uibvs_bt.rig import build_rig, load_rig
+    text = (DOCS / "plugins.md").read_text()
+    code = next(c for c in re.findall(r"```python\n(.*?)```", text, flags=re.S) if "acme_vision" in c)
+    ns: dict = {}
+    exec(compile(code, "docs/plugins.md", "exec"), ns)
+    example = ns["MagentaPatch"](ns["MagentaPatch"].Params(min_pixels=30), None)
+    reg = default_registry()
+    rig, _ = build_rig(load_rig(ROOT / "rigs" / "dissector_rendered.yaml", reg), reg, seed=0)
+    for name, camera in rig.cameras.items():
+        frame = camera.grab()
+        found, edge = example.detect(frame), rig.detectors["blade_centre"].detect(frame)
+        assert found.found and edge.found, name
+        (u, v), (eu, ev) = found.points[0], edge.points[0]
+        assert abs(u - eu) < 3 and 0 < v - ev < 30, (name, found.points, edge.points)   # plate below its top edge
