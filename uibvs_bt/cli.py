@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
+import subprocess
 import sys
 from pathlib import Path
 
@@ -123,13 +125,65 @@ def cmd_validate(args) -> int:
     return EXIT_OK if ok else EXIT_INVALID
 
 
+# `uibvs show TASK -o FILE`: formats Graphviz's dot writes, by the file's suffix.
+PICTURE_FORMATS = ("svg", "png", "pdf")
+DOT_TIMEOUT_S = 60
+GRAPHVIZ_INSTALL = ("apt-get install graphviz (Debian/Ubuntu), brew install graphviz (macOS) "
+                    "or conda install graphviz")
+
+
+def _picture_format(output: Path) -> str | None:
+    fmt = output.suffix.lower().lstrip(".")
+    return fmt if fmt in PICTURE_FORMATS else None
+
+
+def _render_picture(dot_text: str, output: Path) -> int:
+    """Render the dot text to OUTPUT with Graphviz's `dot` program; one error line if it cannot."""
+    def error(message: str, hint: str | None = None) -> int:
+        _print_diags([Diagnostic(None, message, hint=hint)])
+        return EXIT_INVALID
+    fmt = _picture_format(output)
+    dot = shutil.which("dot")
+    if dot is None:
+        return error(f"-o {output}: the Graphviz 'dot' program is not installed (not on PATH)",
+                     hint=f"install Graphviz: {GRAPHVIZ_INSTALL}; without it, uibvs show TASK --dot "
+                          "still prints the dot text")
+    try:
+        done = subprocess.run([dot, f"-T{fmt}"], input=dot_text.encode(), capture_output=True,
+                              check=False, timeout=DOT_TIMEOUT_S)
+    except subprocess.TimeoutExpired:
+        return error(f"-o {output}: {dot} -T{fmt} did not finish in {DOT_TIMEOUT_S} s")
+    except OSError as exc:
+        return error(f"-o {output}: cannot run {dot}: {exc}")
+    stderr = done.stderr.decode(errors="replace").strip()
+    if done.returncode != 0 or not done.stdout:
+        why = " ".join(stderr.split()) or f"exit status {done.returncode}, no output"
+        return error(f"-o {output}: {dot} -T{fmt} failed: {why}")
+    for line in stderr.splitlines():         # warnings of a successful run (e.g. a missing font)
+        print(f"dot: {line}", file=sys.stderr)
+    try:
+        output.write_bytes(done.stdout)
+    except OSError as exc:
+        return error(f"-o {output}: cannot write it: {exc.strerror or exc}")
+    print(output)
+    return EXIT_OK
+
+
 def cmd_show(args) -> int:
+    if args.output and _picture_format(Path(args.output)) is None:
+        suffix = Path(args.output).suffix
+        _print_diags([Diagnostic(None, f"-o {args.output}: cannot draw "
+                                       + (f"a {suffix!r} file" if suffix else "a file without a suffix"),
+                                 hint="supported: ." + ", .".join(PICTURE_FORMATS))])
+        return EXIT_INVALID
     reg = default_registry()
     try:
         task = load_task(Path(args.task), reg, include_path=args.include_path)
     except InvalidFile as exc:
         _print_diags(exc.diagnostics)
         return EXIT_INVALID
+    if args.output:
+        return _render_picture(render_dot(task.root), Path(args.output))
     if args.dot:
         print(render_dot(task.root))
     else:
@@ -243,10 +297,12 @@ def build_parser() -> argparse.ArgumentParser:
     include_opt(p)
     p.set_defaults(fn=cmd_validate)
 
-    p = sub.add_parser("show", help="print a task's tree as text or Graphviz dot")
+    p = sub.add_parser("show", help="print a task's tree as text or Graphviz dot, or draw it to a file")
     p.add_argument("task")
-    p.add_argument("--dot", action="store_true", help="Graphviz dot (render it: uibvs show TASK --dot | "
-                                                      "dot -Tsvg > tree.svg; dot is in the graphviz package)")
+    p.add_argument("--dot", action="store_true", help="print the tree as Graphviz dot text")
+    p.add_argument("-o", "--output", metavar="FILE",
+                   help="draw the tree to FILE (.svg, .png or .pdf, from its suffix) with Graphviz's dot "
+                        "program; prints FILE's path (Graphviz: apt-get / brew / conda install graphviz)")
     p.add_argument("--defaults", action="store_true", help="also list parameters at their default values")
     include_opt(p)
     p.set_defaults(fn=cmd_show)

@@ -106,6 +106,11 @@ def render_text(node: NodeSpec, indent: int = 0, defaults: bool = False) -> str:
     return "\n".join(lines)
 
 
+def _dot_quote(text: str) -> str:
+    """Text for inside a dot "..." label: names are free text, a quote or backslash must not end it."""
+    return text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n")
+
+
 def render_dot(node: NodeSpec) -> str:
     """The tree in Graphviz dot (for `uibvs show --dot`)."""
     lines = ["digraph task {", '  node [fontname="Helvetica", fontsize=10];']
@@ -115,7 +120,7 @@ def render_dot(node: NodeSpec) -> str:
     def visit(n: NodeSpec) -> str:
         counter[0] += 1
         ident = f"n{counter[0]}"
-        label = n.type if n.name == n.type else f"{n.type}\\n{n.name}"
+        label = _dot_quote(n.type) if n.name == n.type else f"{_dot_quote(n.type)}\\n{_dot_quote(n.name)}"
         lines.append(f'  {ident} [label="{label}", shape={shapes[n.kind]}];')
         for c in n.children:
             lines.append(f"  {ident} -> {visit(c)};")
