@@ -243,6 +243,9 @@ def cmd_report(args) -> int:
     if args.plots:
         for p in make_plots(run_dir):
             print(f"plot: {p}")
+    if args.html:
+        from .record import write_html
+        print(f"html: {write_html(run_dir)}")
     return EXIT_OK
 
 
@@ -319,6 +322,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("report", help="summarise a run folder")
     p.add_argument("run_dir")
     p.add_argument("--plots", action="store_true", help="(re)make the plots")
+    p.add_argument("--html", action="store_true", help="(re)write RUN_DIR/report.html, one self-contained "
+                                                        "page: summary, plots, camera key frames, timeline")
     p.set_defaults(fn=cmd_report)
 
     p = sub.add_parser("study", help="run a study (experiment program) by name with its own arguments",

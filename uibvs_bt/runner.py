@@ -20,6 +20,8 @@ from py_trees.common import Status
 
 from . import __version__
 from .record import RunRecorder, new_run_dir
+from .record.frames import KeyFrames
+from .record.layout import KEYFRAMES_DIR
 from .registry import Registry
 from .rig import RigSpec, build_rig
 from .safety import EnvelopeRefusal
@@ -28,6 +30,19 @@ from .tree.context import RunContext
 from .tree.spec import TaskSpec
 
 EXIT_OK, EXIT_FAILED, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
+
+
+def _found(detections: dict) -> dict[str, dict[str, dict]]:
+    """This tick's found detections as plain data for detections.jsonl (camera → role → points, angle)."""
+    out: dict[str, dict[str, dict]] = {}
+    for cam, by_role in detections.items():
+        for role, det in by_role.items():
+            if det.found and det.points is not None:
+                entry = {"points": np.atleast_2d(det.points).tolist()}
+                if det.angle is not None:
+                    entry["angle"] = float(det.angle)
+                out.setdefault(cam, {})[role] = entry
+    return out
 
 
 @dataclass
@@ -148,12 +163,15 @@ class TaskRun:
         truth = self.rig.ground_truth()
         if truth:
             self.recorder.set_ground_truth(truth)
-        self.ctx = RunContext(self.rig, store=self.recorder.store, event=self.recorder.event)
+        self.ctx = RunContext(self.rig, store=self.recorder.store, event=self.recorder.event,
+                              outcome=self.recorder.servo_outcome)
         self.root = build_tree(task, registry, self.ctx)
         self.nodes = list(self.root.iterate())
         self._last_status = {id(n): Status.INVALID for n in self.nodes}
         self.bar = Progress(progress)
         self.max_ticks, self.on_tick, self.save_frames = max_ticks, on_tick, save_frames
+        self.key_frames = KeyFrames(self.run_dir / KEYFRAMES_DIR)
+        self._latest_view: dict[int, tuple] = {}     # key-frame leaf → its latest (tick, t, frames, detections)
         self.tick = 0
         self.failure_reason = ""        # the first failing leaf's reason, for the run's reason
 
@@ -174,11 +192,29 @@ class TaskRun:
         stem = f"{self.tick:05d}_{leaf_name.replace(' ', '_').replace('/', '_')}"
         write(self.run_dir / "frames", stem, self.ctx.tick_frames(), self.ctx.tick_detections())
 
+    def keep_key_frames(self, node, status: Status, changed: bool, t: float) -> None:
+        """A servo leaf's first frame when it starts and its last one when it ends (it may end on
+        a tick without frames, e.g. after settling: then its latest frames are the last)."""
+        frames = self.ctx.tick_frames()
+        if frames:
+            self._latest_view[id(node)] = (self.tick, t, frames, self.ctx.tick_detections())
+        if changed and status == Status.RUNNING and frames:
+            self.key_frames.save(self.tick, t, node.name, "first", frames, self.ctx.tick_detections())
+        elif changed and status != Status.RUNNING:
+            latest = self._latest_view.pop(id(node), None)
+            if latest is not None:
+                tick, time_s, last_frames, dets = latest
+                self.key_frames.save(tick, time_s, node.name, "last", last_frames, dets)
+
     def record_events(self, t: float) -> None:
-        """An event for every node whose status changed since the last call."""
+        """An event for every node whose status changed since the last call; key frames."""
         for n in self.nodes:
             s = n.status
-            if s != self._last_status[id(n)]:
+            changed = s != self._last_status[id(n)]
+            if getattr(n, "key_frames", False):
+                if changed or s == Status.RUNNING:
+                    self.keep_key_frames(n, s, changed, t)
+            if changed:
                 self._last_status[id(n)] = s
                 msg = getattr(n, "reason", "") if s == Status.FAILURE else n.feedback_message
                 if s == Status.FAILURE and getattr(n, "reason", ""):
@@ -205,6 +241,7 @@ class TaskRun:
         tel.leaf = leaf
         self.recorder.tick(t, tick, leaf, self.robot.coordinates(), _vec(tel.target), _vec(tel.features),
                            _vec(tel.goal), tel.error_px, tel.condition, tel.error_deg)
+        self.recorder.detections(t, tick, _found(ctx.tick_detections()))
         self.record_events(t)
         self.bar.update(tick, t, leaf, tel.error_px, tel.error_deg)
         if self.on_tick is not None:
@@ -215,6 +252,7 @@ class TaskRun:
             return "failed", self.failure_reason or root.feedback_message or "the tree failed"
         if self.max_ticks is not None and tick >= self.max_ticks:
             self.stop_robot(f"tick budget of {self.max_ticks} used up")
+            self.record_events(self.rig.clock.now())
             return "failed", f"tick budget of {self.max_ticks} ticks used up"
         self.rig.clock.wait_next()
         return None
@@ -244,6 +282,7 @@ class TaskRun:
                 self.robot.stop()
         finally:
             self.bar.close()
+            self.key_frames.close()
             summary = {"ticks": self.tick, "sim_time_s": float(self.rig.clock.now())}
             self.recorder.finish(status, reason, summary, plots=self.plots)
         stored = {k: {"values": v.values, "units": v.units} for k, v in self.ctx.stored.items()}

@@ -10,18 +10,24 @@ Layout of a run folder::
     events.jsonl                   tree status changes, one JSON object per line (unbuffered)
     result.yaml                    status, stored results, summary (rewritten atomically)
     ground_truth.yaml              simulation only: true positions of the stored points
+    detections.jsonl               per tick: what every detector found in every camera (buffered)
+    keyframes/*.jpg, index.jsonl   first and last frame of each servo leaf, annotated (frames.py)
     plots/*.png                    made by RunRecorder.finish()
+    report.html                    one self-contained page of all of it (html.py)
     frames/*.png                   with --save-frames only (frames.py)
 """
 from __future__ import annotations
 
-__all__ = ["RESULT_FILE", "TICKS_FILE", "EVENTS_FILE", "GROUND_TRUTH_FILE", "FINAL_STATUSES",
-           "TEXT_COLUMNS", "column_name"]
+__all__ = ["RESULT_FILE", "TICKS_FILE", "EVENTS_FILE", "GROUND_TRUTH_FILE", "DETECTIONS_FILE",
+           "KEYFRAMES_DIR", "HTML_FILE", "FINAL_STATUSES", "TEXT_COLUMNS", "column_name"]
 
 RESULT_FILE = "result.yaml"
 TICKS_FILE = "ticks.csv"
 EVENTS_FILE = "events.jsonl"
 GROUND_TRUTH_FILE = "ground_truth.yaml"
+DETECTIONS_FILE = "detections.jsonl"
+KEYFRAMES_DIR = "keyframes"
+HTML_FILE = "report.html"
 FINAL_STATUSES = ("succeeded", "failed", "interrupted", "error")
 
 # Columns that are text in ticks.csv; every other column is numeric.

@@ -11,9 +11,10 @@ from typing import Any
 import numpy as np
 import yaml
 
-from .layout import EVENTS_FILE, GROUND_TRUTH_FILE, RESULT_FILE, TEXT_COLUMNS, TICKS_FILE, column_name
+from .layout import (DETECTIONS_FILE, EVENTS_FILE, GROUND_TRUTH_FILE, KEYFRAMES_DIR, RESULT_FILE,
+                     TEXT_COLUMNS, TICKS_FILE, column_name)
 
-__all__ = ["RunData", "load_run"]
+__all__ = ["RunData", "load_run", "load_detections", "load_key_frames"]
 
 
 @dataclass
@@ -83,7 +84,8 @@ def _read_ticks(path: Path) -> tuple[list[str], dict[str, Any], int]:
     return header, ticks, skipped
 
 
-def _read_events(path: Path) -> list[dict]:
+def _read_jsonl(path: Path) -> list[dict]:
+    """One JSON object per line; a line cut short by a killed process is skipped."""
     if not path.exists():
         return []
     events = []
@@ -97,6 +99,20 @@ def _read_events(path: Path) -> list[dict]:
             except json.JSONDecodeError:  # a line cut short by a killed process
                 continue
     return events
+
+
+def load_detections(run_dir: Path | str) -> list[dict]:
+    """detections.jsonl: per tick, camera → detector role → found points (and angle)."""
+    return _read_jsonl(Path(run_dir) / DETECTIONS_FILE)
+
+
+def load_key_frames(run_dir: Path | str) -> list[dict]:
+    """keyframes/index.jsonl, in the order they were saved; each entry's `path` is its image."""
+    folder = Path(run_dir) / KEYFRAMES_DIR
+    entries = _read_jsonl(folder / "index.jsonl")
+    for e in entries:
+        e["path"] = folder / str(e.get("file", ""))
+    return [e for e in entries if e["path"].is_file()]
 
 
 def load_run(run_dir: Path | str) -> RunData:
@@ -119,7 +135,7 @@ def load_run(run_dir: Path | str) -> RunData:
         run_dir=run_dir,
         result=result,
         ticks=ticks,
-        events=_read_events(run_dir / EVENTS_FILE),
+        events=_read_jsonl(run_dir / EVENTS_FILE),
         meta=_read_yaml(run_dir / "meta.yaml") or {},
         ground_truth=_read_yaml(run_dir / GROUND_TRUTH_FILE),
         task=_read_yaml(run_dir / "task.yaml"),

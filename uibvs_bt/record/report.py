@@ -77,6 +77,39 @@ def _truth_lines(values: dict, units: dict, truth_label: str, truth: dict | None
     return lines + notes
 
 
+def _servo_lines(servos: list) -> list[str]:
+    """One line per servo leaf run: converged or not, its final error against the task's tolerance
+    in the task's units (px, deg), pass or FAIL — aligned, 3 significant digits."""
+    if not servos:
+        return []
+    rows = []
+    for s in servos:
+        unit = s.get("unit", "")
+        err, tol = s.get("error"), s.get("tolerance")
+        err_txt = "—" if err is None else f"{err:.3g} {unit}"
+        cmp_txt = "≤" if err is not None and tol is not None and err <= tol else ">"
+        rows.append((str(s.get("leaf", "?")), str(s.get("status", "?")),
+                     f"{err_txt} {cmp_txt} {_g(tol)} {unit}".rstrip() if err is not None else err_txt,
+                     "pass" if s.get("passed") else "FAIL"))
+    widths = [max(len(r[i]) for r in rows) for i in range(3)]
+    lines = ["servos (final error vs the task's tolerance):"]
+    lines += [f"  {a:<{widths[0]}}  {b:<{widths[1]}}  {c:<{widths[2]}}  {d}" for a, b, c, d in rows]
+    return lines
+
+
+def _stored_values(values: dict, units: dict, converted: dict | None) -> str:
+    """`x=43010.2 counts (21.5 mm)`: the robot's units, and the user units a run converted to."""
+    conv_vals = (converted or {}).get("values") or {}
+    conv_units = (converted or {}).get("units") or {}
+    parts = []
+    for k, v in values.items():
+        text = f"{k}={_g(v)} {units.get(k, '')}".rstrip()
+        if k in conv_vals:
+            text += f" ({float(conv_vals[k]):.6g} {conv_units.get(k, '')})".replace(" )", ")")
+        parts.append(text)
+    return ", ".join(parts)
+
+
 def summarize(run_dir: Path | str) -> str:
     """Human-readable report of a run folder (what `uibvs report RUN_DIR` prints)."""
     run = load_run(run_dir)
@@ -104,6 +137,7 @@ def summarize(run_dir: Path | str) -> str:
     if summ.get("plot_error"):
         lines.append(f"plots:    FAILED: {summ['plot_error']}")
 
+    lines.extend(_servo_lines(res.get("servos") or []))
     stored = res.get("stored") or {}
     points = ((run.ground_truth or {}).get("points") or {}) if isinstance(run.ground_truth, dict) else {}
     if not stored:
@@ -113,7 +147,7 @@ def summarize(run_dir: Path | str) -> str:
     for label, entry in stored.items():
         values = entry.get("values") or {}
         units = entry.get("units") or {}
-        vals = ", ".join(f"{k}={_g(v)} {units.get(k, '')}".rstrip() for k, v in values.items())
+        vals = _stored_values(values, units, entry.get("converted"))
         when = f"  at t={_g(entry.get('time_s'))} s" if entry.get("time_s") is not None else ""
         lines.append(f"  {label}: {vals}{when}")
         found = _truth_for(label, points)

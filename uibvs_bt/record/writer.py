@@ -23,8 +23,8 @@ from typing import Any, Sequence
 import numpy as np
 import yaml
 
-from .layout import (EVENTS_FILE, FINAL_STATUSES, GROUND_TRUTH_FILE, RESULT_FILE, TICKS_FILE,
-                     column_name)
+from .layout import (DETECTIONS_FILE, EVENTS_FILE, FINAL_STATUSES, GROUND_TRUTH_FILE, RESULT_FILE,
+                     TICKS_FILE, column_name)
 
 __all__ = ["new_run_dir", "RunRecorder",
            "RESULT_FILE", "TICKS_FILE", "EVENTS_FILE", "GROUND_TRUTH_FILE", "FINAL_STATUSES"]
@@ -136,6 +136,7 @@ class RunRecorder:
         self._flush_every = int(flush_every)
         self._lock = threading.Lock()
         self._buffer: list[list[str]] = []
+        self._det_buffer: list[str] = []
         self._n_ticks = 0
         self._n_events = 0
         self._first_time_s: float | None = None
@@ -164,6 +165,7 @@ class RunRecorder:
         csv.writer(self._ticks_file).writerow(self.columns)
         self._ticks_file.flush()
         self._events_file = open(run_dir / EVENTS_FILE, "w", encoding="utf-8")
+        self._detections_file = open(run_dir / DETECTIONS_FILE, "w", encoding="utf-8")
 
     # ------------------------------------------------------------------ properties
     @property
@@ -238,16 +240,31 @@ class RunRecorder:
         if len(self._buffer) >= self._flush_every:
             self.flush()
 
+    def detections(self, time_s: float, tick: int, found: dict[str, dict[str, dict]]) -> None:
+        """Buffer one detections.jsonl line: camera → detector role → {"points": [[u, v], …],
+        "angle": rad} for what was found this tick (misses are left out). Written with the ticks."""
+        if self._finished:
+            raise RuntimeError(f"recorder for {self._dir} is finished; detections() after finish()")
+        if not found:
+            return
+        self._det_buffer.append(json.dumps({"time_s": float(time_s), "tick": int(tick),
+                                            "cameras": _plain(found)}))
+        if len(self._det_buffer) >= self._flush_every:
+            self.flush()
+
     def flush(self) -> None:
         """Write buffered tick rows in one write call, so an interrupt rarely splits a row."""
         with self._lock:
-            if not self._buffer or self._ticks_file.closed:
-                return
-            out = io.StringIO()
-            csv.writer(out).writerows(self._buffer)
-            self._ticks_file.write(out.getvalue())
-            self._ticks_file.flush()
-            self._buffer.clear()
+            if self._buffer and not self._ticks_file.closed:
+                out = io.StringIO()
+                csv.writer(out).writerows(self._buffer)
+                self._ticks_file.write(out.getvalue())
+                self._ticks_file.flush()
+                self._buffer.clear()
+            if self._det_buffer and not self._detections_file.closed:
+                self._detections_file.write("\n".join(self._det_buffer) + "\n")
+                self._detections_file.flush()
+                self._det_buffer.clear()
 
     # ------------------------------------------------------------------ events
     def event(self, time_s: float, node: str, status: str, message: str = "") -> None:
@@ -292,6 +309,15 @@ class RunRecorder:
             self._write_result_locked()
         return used
 
+    def servo_outcome(self, entry: dict) -> None:
+        """A servo leaf's outcome (leaf, status, error, tolerance, unit, passed, start_s, end_s),
+        appended to result.yaml's `servos` list right away."""
+        if self._finished:
+            raise RuntimeError(f"recorder for {self._dir} is finished; servo_outcome() after finish()")
+        with self._lock:
+            self._result.setdefault("servos", []).append(_plain(entry))
+            self._write_result_locked()
+
     def set_ground_truth(self, truth: dict) -> None:
         """Simulation only: true positions to compare stored results against."""
         _atomic_write_text(self._dir / GROUND_TRUTH_FILE, _dump_yaml(truth))
@@ -299,7 +325,8 @@ class RunRecorder:
     # ------------------------------------------------------------------ end of run
     def finish(self, status: str, reason: str = "", summary: dict | None = None,
                plots: bool = True) -> None:
-        """Flush, write the final result.yaml, then plot. Only the first call has an effect."""
+        """Flush, write the final result.yaml, then the plots and report.html (`plots=False`: neither).
+        Only the first call has an effect."""
         if status not in FINAL_STATUSES:
             raise ValueError(f"status must be one of {FINAL_STATUSES}, got {status!r}")
         with self._lock:
@@ -308,7 +335,7 @@ class RunRecorder:
             self._finished = True
         self.flush()
         with self._lock:
-            for f in (self._ticks_file, self._events_file):
+            for f in (self._ticks_file, self._events_file, self._detections_file):
                 if not f.closed:
                     f.close()
             final = {
@@ -336,6 +363,13 @@ class RunRecorder:
         with self._lock:
             self._result["summary"].update(plot_info)
             self._write_result_locked()
+        try:
+            from .html import write_html
+            write_html(self._dir)
+        except Exception as exc:  # likewise the HTML page
+            with self._lock:
+                self._result["summary"]["html_error"] = f"{type(exc).__name__}: {exc}"
+                self._write_result_locked()
 
     def close(self) -> None:
         """Flush; a run closed without finish() is recorded as interrupted."""

@@ -162,6 +162,7 @@ class ControlStep:
     gain: float = 0.0
     clamped: bool = False
     condition: float = np.nan          # cond(J) used for this step
+    settled_error: float = np.nan      # CONVERGED: worst group of the error averaged over settle_ticks
 
 
 class ServoController:
@@ -237,7 +238,8 @@ class ServoController:
 
         settled = self._settled_error(error)
         if settled is not None and np.all(features.group_norms(settled) <= tol) and self._points_within(settled):
-            return ControlStep(Outcome.CONVERGED, zero, group_err, worst)
+            return ControlStep(Outcome.CONVERGED, zero, group_err, worst,
+                               settled_error=float(features.group_norms(settled).max()))
         if worst > c.divergence_ratio * self._best and worst > tol.max():
             return ControlStep(Outcome.DIVERGED, zero, group_err, worst)
         if len(self._history) > c.stall_window and self._stalled() and np.any(group_err > tol):

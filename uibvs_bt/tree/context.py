@@ -108,12 +108,15 @@ class RunContext:
     what the guard and the frame watchdog did."""
 
     def __init__(self, rig: Rig, store: Callable[[str, dict, dict, dict], None] | None = None,
-                 event: Callable[[float, str, str, str], None] | None = None):
+                 event: Callable[[float, str, str, str], None] | None = None,
+                 outcome: Callable[[dict], None] | None = None):
         self.rig = rig
         self.blackboard = Blackboard()
         self._store = store
         self._event = event or (lambda time_s, node, status, message: None)
+        self._outcome = outcome
         self.stored: dict[str, Coordinates] = {}
+        self.servo_outcomes: list[dict] = []
         self.tick = 0
         self.telemetry = Telemetry()
         self._frames: dict[str, Frame] = {}
@@ -196,6 +199,12 @@ class RunContext:
             for cam, det in zip(cams, dets):
                 out.setdefault(cam, {})[role] = det
         return out
+
+    def servo_outcome(self, entry: dict) -> None:
+        """A servo leaf ended: its final error against the task's tolerance (see `ServoDrive.finish`)."""
+        self.servo_outcomes.append(entry)
+        if self._outcome is not None:
+            self._outcome(entry)
 
     def store(self, label: str, values: dict[str, float], units: dict[str, str],
               extra: dict | None = None) -> str:

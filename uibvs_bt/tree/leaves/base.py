@@ -30,6 +30,7 @@ class Leaf(py_trees.behaviour.Behaviour):
     (`spec`, a `NodeSpec`, None when built outside a task file)."""
 
     Params: type[LeafParams] = LeafParams
+    key_frames = False      # the run keeps this leaf's first and last camera frames (servo leaves)
 
     def __init__(self, name: str, params: LeafParams, ctx: RunContext, spec=None):
         super().__init__(name=name)

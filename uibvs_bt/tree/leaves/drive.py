@@ -8,6 +8,8 @@ overridden in a shared base class.
 """
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
@@ -21,16 +23,53 @@ from .base import Leaf
 FinalMove = Callable[[np.ndarray, Features], "np.ndarray | str | None"]
 
 
+@dataclass(frozen=True)
+class ErrorMeasure:
+    """How a servo states its error for people: in the task's units (px or deg), next to the
+    tolerance the task gave, so a run can say pass or fail per leaf."""
+
+    unit: str                                   # "px" or "deg"
+    tolerance: float                            # the task's tolerance, in `unit`
+    convert: Callable[[float], float] = float   # the loop's error (feature units) → `unit`
+
+
 class ServoDrive:
     """Runs `loop` for `leaf` on the robot axes `axes` (indices), one tick per `update()`."""
 
     def __init__(self, leaf: Leaf, loop: ServoLoop, source, axes: np.ndarray,
-                 report_error: Callable[[float], None], final_move: FinalMove | None = None,
+                 measure: ErrorMeasure, final_move: FinalMove | None = None,
                  track_goal: Callable[[], None] | None = None):
         self.leaf, self.loop, self.source, self.axes = leaf, loop, source, axes
-        self.report_error, self.final_move, self.track_goal = report_error, final_move, track_goal
+        self.measure, self.final_move, self.track_goal = measure, final_move, track_goal
         self.settling = False               # converged: waiting for the robot to come to rest
         self.holding = False                # features lost: the robot stopped, waiting for them
+        self.start_s = leaf.ctx.rig.clock.now()
+        self.last_error = math.nan          # latest measured error, in measure.unit
+        self.converged_error = math.nan     # the settle-averaged error that converged
+        self._finished = False
+
+    def _report(self, worst: float) -> None:
+        value = float(self.measure.convert(worst))
+        self.last_error = value
+        if self.measure.unit == "deg":
+            self.leaf.ctx.telemetry.error_deg = value
+        else:
+            self.leaf.ctx.telemetry.error_px = value
+
+    def finish(self, status: Status) -> None:
+        """Record the servo's outcome once, when its leaf ends: converged, failed or halted, the
+        final error against the task's tolerance (result.yaml `servos`)."""
+        if self._finished:
+            return
+        self._finished = True
+        state = {Status.SUCCESS: "converged", Status.FAILURE: "failed"}.get(status, "halted")
+        error = self.converged_error if state == "converged" else self.last_error
+        m = self.measure
+        self.leaf.ctx.servo_outcome({
+            "leaf": self.leaf.name, "status": state,
+            "error": None if not math.isfinite(error) else error, "tolerance": float(m.tolerance),
+            "unit": m.unit, "passed": bool(state == "converged" and error <= m.tolerance),
+            "start_s": float(self.start_s), "end_s": float(self.leaf.ctx.rig.clock.now())})
 
     def update(self) -> Status:
         leaf, loop = self.leaf, self.loop
@@ -50,10 +89,14 @@ class ServoDrive:
         except (ProbeError, ServoInputError) as exc:
             return leaf.fail(str(exc))
         if tick.group_errors is not None and np.all(np.isfinite(tick.group_errors)):
-            self.report_error(float(np.max(tick.group_errors)))
+            self._report(float(np.max(tick.group_errors)))
         if tick.control is not None:
             tel.condition = tick.control.condition
         if tick.outcome is Outcome.CONVERGED:
+            if tick.control is not None and math.isfinite(tick.control.settled_error):
+                self.converged_error = float(self.measure.convert(tick.control.settled_error))
+            else:
+                self.converged_error = self.last_error
             return self._converged(r, f)
         if tick.outcome.finished:
             detail = tick.reason if tick.reason and tick.reason != tick.outcome.value else ""

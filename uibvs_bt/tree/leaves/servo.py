@@ -16,12 +16,14 @@ from ...servo import ControllerConfig, NoiseAware, ServoLoop, form_angle, form_m
 from ..context import Goal, JacobianEstimate
 from ..ports import In, OptionalInOut, OptionalRole
 from .base import AxesLeaf, LeafError, ServoParams, probe_steps, servo_speed
-from .drive import ServoDrive
+from .drive import ErrorMeasure, ServoDrive
 from .sources import FeatureSource
 
 
 class ImageServo(AxesLeaf):
     """Common servo machinery: a ServoLoop fed each tick with the robot coordinates and features."""
+
+    key_frames = True
 
     feature_kind = "point"
     _loop: ServoLoop | None = None          # set by initialise; None until the leaf first runs
@@ -81,8 +83,9 @@ class ImageServo(AxesLeaf):
     # px for points, the orientation form's units for angles), so a noise-free simulation keeps
     # thresholds that mean something.
 
-    def report_error(self, worst: float) -> None:
-        self.ctx.telemetry.error_px = worst
+    def measure(self) -> ErrorMeasure:
+        """The error for people: px against `tolerance_px`."""
+        return ErrorMeasure("px", self.params.tolerance_px)
 
     def source_options(self) -> dict:
         """The kind-specific FeatureSource arguments (orientation form, goal points)."""
@@ -116,7 +119,7 @@ class ImageServo(AxesLeaf):
                                J0=J0, coast_when_lost=p.coast_when_lost, noise_aware=noise,
                                probe_settle_ticks=settle_frames(self.ctx.robot),
                                coast_ticks=self._coast_ticks())
-        self._drive = ServoDrive(self, self._loop, self._source, self._axes, self.report_error,
+        self._drive = ServoDrive(self, self._loop, self._source, self._axes, self.measure(),
                                  track_goal=self._track_goal)
 
     def _coast_ticks(self) -> int:
@@ -158,6 +161,7 @@ class ImageServo(AxesLeaf):
         loop = self._loop
         if loop is None:
             return
+        self._drive.finish(new_status)
         if new_status != Status.SUCCESS:
             self.ctx.robot.stop()
         if self.params.jacobian and loop.estimator.initialised:
@@ -211,5 +215,7 @@ class OrientationServo(ImageServo):
     def min_feature_change(self) -> float:
         return 1e-3 if self.params.form == "signed" else 1e-7
 
-    def report_error(self, worst: float) -> None:
-        self.ctx.telemetry.error_deg = float(np.degrees(form_angle(worst, self.params.form)))
+    def measure(self) -> ErrorMeasure:
+        form = self.params.form
+        return ErrorMeasure("deg", self.params.tolerance_deg,
+                            lambda worst: float(np.degrees(form_angle(worst, form))))

@@ -11,7 +11,7 @@ from ...interfaces import settle_frames
 from ...servo import BroydenEstimator, ControllerConfig, Features, ServoLoop, fit_line
 from ..ports import LeafParams, Role
 from .base import Leaf, servo_speed
-from .drive import ServoDrive
+from .drive import ErrorMeasure, ServoDrive
 from .sources import ShadowDistanceSource
 
 
@@ -25,6 +25,7 @@ class ShadowServo(Leaf):
     """
 
     _loop: ServoLoop | None = None          # set by initialise; None until the leaf first runs
+    key_frames = True
 
     class Params(LeafParams):
         tool: Role("detectors") = Field(description="detector role of the tool tip")
@@ -71,11 +72,9 @@ class ShadowServo(Leaf):
                                probe_steps=step,
                                min_feature_change=0.5, max_reinits=p.max_reinits,
                                probe_settle_ticks=settle_frames(self.ctx.robot))
-        self._drive = ServoDrive(self, self._loop, self._source, self._axes, self.report_error,
-                                 final_move=self.final_move)
-
-    def report_error(self, worst: float) -> None:
-        self.ctx.telemetry.error_px = worst
+        # The error is the distance's distance to stop_px, against tolerance_px.
+        self._drive = ServoDrive(self, self._loop, self._source, self._axes,
+                                 ErrorMeasure("px", p.tolerance_px), final_move=self.final_move)
 
     def final_move(self, r: np.ndarray, features: Features) -> np.ndarray | str | None:
         """Robot target where the line through the descent's distances reaches zero, None when
@@ -102,5 +101,8 @@ class ShadowServo(Leaf):
         return self._drive.update()
 
     def terminate(self, new_status: Status) -> None:
-        if self._loop is not None and new_status != Status.SUCCESS:
+        if self._loop is None:
+            return
+        self._drive.finish(new_status)
+        if new_status != Status.SUCCESS:
             self.ctx.robot.stop()
