@@ -3,12 +3,15 @@
 
     python benchmarks/validation.py [--leaves 10000] [--repeat 3]
 
-Prints one line per size: leaves, file size, seconds (best), µs per leaf. The target is a 10 000-
-leaf task in under 2 s; validation should grow linearly with the number of leaves.
+Prints one line per size: leaves, file size, seconds (best), µs per leaf, and the whole
+`uibvs validate FILE` command in a fresh process (best; it adds Python's start, the imports and
+plugin discovery, ~1 s). The target is a 10 000-leaf task in under 2 s; validation should grow
+linearly with the number of leaves.
 """
 from __future__ import annotations
 
 import argparse
+import subprocess
 import sys
 import tempfile
 import time
@@ -44,7 +47,14 @@ def main(argv: list[str] | None = None) -> int:
                 t0 = time.perf_counter()
                 load_task(path, reg)
                 best = min(best, time.perf_counter() - t0)
-            print(f"{n} leaves, {path.stat().st_size / 1e6:.2f} MB: {best:.2f} s ({1e6 * best / n:.0f} µs a leaf)")
+            whole = float("inf")
+            for _ in range(args.repeat):
+                t0 = time.perf_counter()
+                subprocess.run([sys.executable, "-m", "uibvs_bt.cli", "validate", str(path)], check=True,
+                               capture_output=True)
+                whole = min(whole, time.perf_counter() - t0)
+            print(f"{n} leaves, {path.stat().st_size / 1e6:.2f} MB: {best:.2f} s ({1e6 * best / n:.0f} µs a leaf); "
+                  f"the whole command {whole:.2f} s")
     return 0
 
 

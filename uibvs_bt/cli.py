@@ -17,8 +17,8 @@ from .rig import load_rig, parse_overrides
 from .runner import EXIT_INVALID, EXIT_OK, run_task
 from .tree.build import render_dot, render_text
 from .tree.schema import plugins_markdown, task_schema
-from .tree.source import Diagnostic, InvalidFile, load_yaml_file
-from .tree.spec import load_task, task_rig_file
+from .tree.source import Diagnostic, InvalidFile
+from .tree.spec import TaskFile, load_task, read_task_file
 
 
 def _whole_number(minimum: int):
@@ -34,10 +34,10 @@ def _whole_number(minimum: int):
     return parse
 
 
-def _rig_path(args, task_file: Path) -> Path | None:
+def _rig_path(args, task: TaskFile) -> Path | None:
     if getattr(args, "rig", None):
         return Path(args.rig)
-    return task_rig_file(task_file)
+    return task.rig_file()
 
 
 def _print_diags(diags, stream=None) -> None:
@@ -59,15 +59,15 @@ def cmd_run(args) -> int:
             raise InvalidFile([Diagnostic(None, f"--out {args.out}: exists and is not a folder",
                                           hint="name a folder (it is created if missing)")])
         task_sets, rig_sets = parse_overrides(args.set or [])
-        rig_file = _rig_path(args, task_file)
+        read = read_task_file(task_file)
+        rig_file = _rig_path(args, read)
         if rig_file is None:
-            _, unreadable = load_yaml_file(task_file)     # a broken task says so, not "no rig"
-            if unreadable:
-                raise InvalidFile(unreadable)
+            if read.diags:                                # a broken task says so, not "no rig"
+                raise InvalidFile(read.diags)
             raise InvalidFile([Diagnostic(None, f"{task_file}: no rig given",
                                           hint="pass --rig RIG or name one in the task with 'rig:'")])
         rig = load_rig(rig_file, reg, rig_sets)
-        task = load_task(task_file, reg, rig.roles(), task_sets, args.include_path, rig.task_params)
+        task = load_task(read, reg, rig.roles(), task_sets, args.include_path, rig.task_params)
     except InvalidFile as exc:
         _print_diags(exc.diagnostics)
         return EXIT_INVALID
@@ -97,8 +97,9 @@ def cmd_validate(args) -> int:
         task_file = Path(name)
         diags: list[Diagnostic] = []
         rig = None
+        read = read_task_file(task_file)
         try:
-            rig_file = _rig_path(args, task_file)
+            rig_file = _rig_path(args, read)
         except InvalidFile as exc:              # the task's rig: names a missing file
             diags += exc.diagnostics
             rig_file = None
@@ -108,7 +109,7 @@ def cmd_validate(args) -> int:
             except InvalidFile as exc:
                 diags += exc.diagnostics
         try:
-            load_task(task_file, reg, rig.roles() if rig else None, include_path=args.include_path,
+            load_task(read, reg, rig.roles() if rig else None, include_path=args.include_path,
                       rig_params=rig.task_params if rig else None)
         except InvalidFile as exc:
             diags += exc.diagnostics

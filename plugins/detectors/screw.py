@@ -9,7 +9,6 @@ from typing import Literal
 import cv2
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
-from scipy.optimize import least_squares
 
 from uibvs_bt.interfaces import Detection, Frame, RigContext, validate_params
 
@@ -460,6 +459,7 @@ def _fit_outline(pts, cls, n_sh: int, us, vs, head_c, shank, n_shank: int, crop_
 
     # the model's kinks make a single start land in local minima: fit from three foreshortenings
     # (the head point placed under the observed top for each) and keep the best
+    from scipy.optimize import least_squares         # here: 0.7 s to import, only fits need it
     sol = None
     for qs in (0.3, 0.55, 0.8):
         cand = least_squares(resid, start(qs), jac=_batch_jac(resid_batch, lo, hi), bounds=(lo, hi),
@@ -520,6 +520,7 @@ def _refine_on_pixels(p: np.ndarray, head: np.ndarray, shank: np.ndarray, occl: 
                                   axis=1)
         return f
 
+    from scipy.optimize import least_squares
     x = np.clip(p, lo + 1e-9, hi - 1e-9)
     for tau in taus:
         fb = resid_tau(tau)

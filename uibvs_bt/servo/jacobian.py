@@ -10,7 +10,6 @@ from __future__ import annotations
 from abc import ABC, abstractmethod
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from .errors import ProbeError, ServoInputError, as_matrix, as_vector, positive
 
@@ -290,6 +289,7 @@ class LevenbergMarquardtEstimator(JacobianEstimator):
         def fun(x):
             return np.concatenate([x.reshape(k, m) @ dr - residual, sqrt_mu * x])
 
+        from scipy.optimize import least_squares     # here: scipy.optimize costs 0.7 s to import
         sol = least_squares(fun, np.zeros(k * m), jac=lambda x: jac, method="lm", x_scale=1.0,
                             xtol=1e-15, ftol=1e-15, gtol=1e-15)
         return J + sol.x.reshape(k, m)

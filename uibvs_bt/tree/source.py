@@ -3,6 +3,8 @@ so errors can point at `file:line:column`. Also the `Diagnostic` type all valida
 """
 from __future__ import annotations
 
+import contextlib
+import gc
 from dataclasses import dataclass
 from pathlib import Path
 import types
@@ -115,43 +117,57 @@ class _Budget:
             raise _TooLarge(f"nested more than {MAX_DEPTH} levels deep")
 
 
+_STR_TAG = "tag:yaml.org,2002:str"
+_new_mark = tuple.__new__            # Mark(...) without the named tuple's Python-level __new__
+
+
 def _convert(node: yaml.Node, file: str, diags: list[Diagnostic], budget: _Budget | None = None,
              depth: int = 0) -> Any:
     budget = budget or _Budget()
     budget.take(node, depth)
     if isinstance(node, yaml.MappingNode):
         out = LDict()
-        out.mark, out.key_marks, out.value_marks = _mark(file, node.start_mark), {}, {}
+        m = node.start_mark
+        out.mark = _new_mark(Mark, (file, m.line + 1, m.column + 1))
+        out.key_marks, out.value_marks = key_marks, value_marks = {}, {}
         merged: list[LDict] = []
         for key_node, value_node in node.value:
             if key_node.tag == MERGE_TAG:          # `<<: *anchor` (or a list of them)
                 merged += _merge_sources(value_node, key_node, file, diags, budget, depth)
                 continue
-            key = _convert(key_node, file, diags, budget, depth + 1)
+            if key_node.tag == _STR_TAG and type(key_node) is yaml.ScalarNode:
+                key = key_node.value               # the common case, without the constructor
+                budget.nodes += 1
+            else:
+                key = _convert(key_node, file, diags, budget, depth + 1)
+            km = key_node.start_mark
             if not isinstance(key, (str, int, float, bool)) or key is None:
-                diags.append(Diagnostic(_mark(file, key_node.start_mark), "mapping keys must be plain scalars",
-                                        found=repr(key)))
+                diags.append(Diagnostic(_mark(file, km), "mapping keys must be plain scalars", found=repr(key)))
                 continue
             if key in out:
-                diags.append(Diagnostic(_mark(file, key_node.start_mark), f"duplicate key {key!r}",
-                                        hint=f"first written at {out.key_marks[key]}"))
+                diags.append(Diagnostic(_mark(file, km), f"duplicate key {key!r}",
+                                        hint=f"first written at {key_marks[key]}"))
                 continue
             out[key] = _convert(value_node, file, diags, budget, depth + 1)
-            out.key_marks[key] = _mark(file, key_node.start_mark)
-            out.value_marks[key] = _mark(file, value_node.start_mark)
+            vm = value_node.start_mark
+            key_marks[key] = _new_mark(Mark, (file, km.line + 1, km.column + 1))
+            value_marks[key] = _new_mark(Mark, (file, vm.line + 1, vm.column + 1))
         for source in merged:                       # keys written here win; earlier merges win
             for key, value in source.items():
                 if key not in out:
                     out[key] = value
-                    out.key_marks[key] = source.key_marks[key]
-                    out.value_marks[key] = source.value_marks[key]
+                    key_marks[key] = source.key_marks[key]
+                    value_marks[key] = source.value_marks[key]
         return out
     if isinstance(node, yaml.SequenceNode):
         out = LList(_convert(n, file, diags, budget, depth + 1) for n in node.value)
         out.mark = _mark(file, node.start_mark)
-        out.item_marks = [_mark(file, n.start_mark) for n in node.value]
+        out.item_marks = [_new_mark(Mark, (file, n.start_mark.line + 1, n.start_mark.column + 1))
+                          for n in node.value]
         return out
-    # scalars resolve exactly as yaml.safe_load would (int, float, bool, null, str)
+    if node.tag == _STR_TAG:
+        return node.value
+    # other scalars resolve exactly as yaml.safe_load would (int, float, bool, null)
     try:
         construct = _SCALARS.yaml_constructors.get(node.tag) or _SCALARS.yaml_constructors[None]
         return construct(_SCALARS, node)           # no memo: nothing kept from one file to the next
@@ -210,8 +226,27 @@ def parse_yaml(text: str, file: str) -> tuple[Any, list[Diagnostic]]:
         return None, [Diagnostic(Mark(file, 1, 1), f"the file is too large to be a task or rig: {exc}")]
 
 
+@contextlib.contextmanager
+def gc_paused():
+    """Pause Python's cyclic garbage collector while a file is read and validated: the located
+    data is ~10 objects per YAML node and holds no cycles, but building 100 000s of them sets
+    off full collections that, on a 10 000-leaf task, took 60 % of validation's time."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
+
+
 def load_yaml_file(path: Path) -> tuple[Any, list[Diagnostic]]:
     """Parse a file into located data; a file that cannot be read is a diagnostic, not a crash."""
+    with gc_paused():
+        return _load_yaml_file(path)
+
+
+def _load_yaml_file(path: Path) -> tuple[Any, list[Diagnostic]]:
     try:
         with open(path, "rb") as f:
             data = f.read(MAX_FILE_BYTES + 1)        # bounded: /dev/zero is not read to the end

@@ -30,8 +30,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from ..registry import Registry, did_you_mean
 from .ports import KEY_PATTERN, ports_of, roles_of, key_name
-from .source import (Diagnostic, InvalidFile, LDict, LList, Mark, key_mark_of, load_yaml_file,
-                     mark_of, plain, type_label)
+from .source import (Diagnostic, InvalidFile, LDict, LList, Mark, gc_paused, key_mark_of,
+                     load_yaml_file, mark_of, plain, type_label)
 
 
 # -- composites and decorators -------------------------------------------------------------------
@@ -247,8 +247,8 @@ class TaskLoader:
     def load(self, path: Path | str, overrides: dict[str, Any] | None = None,
              rig_params: dict[str, Any] | None = None) -> TaskSpec:
         """Return the validated task or raise InvalidFile with every problem found."""
-        path = Path(path)
-        doc = self._read(path)
+        path, read = _pre_read(path)
+        doc = self._read(path, read)
         if doc is None:
             raise InvalidFile(self.diags)
         self._loaded.add(path.resolve())
@@ -296,8 +296,8 @@ class TaskLoader:
                 out.append(d)
         return out
 
-    def _read(self, path: Path) -> LDict | None:
-        doc, diags = load_yaml_file(path)
+    def _read(self, path: Path, read: TaskFile | None = None) -> LDict | None:
+        doc, diags = (read.doc, read.diags) if read is not None else load_yaml_file(path)
         self.diags.extend(diags)
         if doc is None:
             return None
@@ -653,21 +653,42 @@ class TaskLoader:
                     written[key] = (port.type_name, where)
 
 
+@dataclass
+class TaskFile:
+    """A task file read (located YAML) but not yet validated: enough to find its default rig,
+    whose roles are needed to validate the task; `load_task` then validates this same read, so
+    a run or a validate parses the file once."""
+
+    path: Path
+    doc: Any                       # LDict, or None when it could not be read
+    diags: list                    # why it could not be read
+
+    def rig_file(self) -> Path | None:
+        """The default rig it names (`rig:`, relative to the file), or None. A rig file that does
+        not exist is an InvalidFile at the task's `rig:` line."""
+        doc = self.doc
+        rig = doc.get("rig") if isinstance(doc, dict) else None
+        if not isinstance(rig, str):
+            return None
+        path = self.path.parent / rig
+        if not path.is_file():
+            raise InvalidFile([Diagnostic(mark_of(doc, "rig"), f"rig file {rig!r} not found (resolved to "
+                                          f"{path.resolve()}; a task's rig: is relative to the task file's folder)",
+                                          hint="pass --rig FILE, or fix the path in the task")])
+        return path
+
+
+def read_task_file(path) -> TaskFile:
+    """Read a task file with the same bounded, checked read validation uses."""
+    path = Path(path)
+    with gc_paused():
+        doc, diags = load_yaml_file(path)
+    return TaskFile(path, doc, diags)
+
+
 def task_rig_file(task_file) -> Path | None:
-    """The default rig a task file names (`rig:`, relative to the file), read without validating
-    the task (the rig is needed first: its roles check the task); None if it names none. A rig
-    file that does not exist is an InvalidFile at the task's `rig:` line."""
-    task_file = Path(task_file)
-    doc, _ = load_yaml_file(task_file)         # the same bounded, checked read as the task's own
-    rig = doc.get("rig") if isinstance(doc, dict) else None
-    if not isinstance(rig, str):
-        return None
-    path = task_file.parent / rig
-    if not path.is_file():
-        raise InvalidFile([Diagnostic(mark_of(doc, "rig"), f"rig file {rig!r} not found (resolved to {path.resolve()}; "
-                                      f"a task's rig: is relative to the task file's folder)",
-                                      hint="pass --rig FILE, or fix the path in the task")])
-    return path
+    """The default rig a task file names (see `TaskFile.rig_file`)."""
+    return read_task_file(task_file).rig_file()
 
 
 def _kind_of(value) -> str:
@@ -684,8 +705,14 @@ ROLE_NOUN = {"cameras": "camera", "detectors": "detector", "axes": "robot axis"}
 
 def load_task(path, registry: Registry, rig_roles=None, overrides=None, include_path=None,
               rig_params=None) -> TaskSpec:
-    """Load and validate a task file (raises InvalidFile listing every problem).
+    """Load and validate a task file — a path, or a `TaskFile` already read — (raises
+    InvalidFile listing every problem).
 
     Parameter values: the task file's, replaced by the rig's `task_params` that the task declares
     (`rig_params`), replaced by `overrides` (e.g. `--set`), which must all be declared."""
-    return TaskLoader(registry, rig_roles, include_path).load(path, overrides, rig_params)
+    with gc_paused():
+        return TaskLoader(registry, rig_roles, include_path).load(path, overrides, rig_params)
+
+
+def _pre_read(path) -> tuple[Path, TaskFile | None]:
+    return (path.path, path) if isinstance(path, TaskFile) else (Path(path), None)
