@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from uibvs_bt.interfaces import settle_frames
+from uibvs_bt.interfaces import RobotWrapper
 from uibvs_bt.registry import default_registry
 from uibvs_bt.rig import load_rig
 from uibvs_bt.runner import run_task
@@ -136,17 +136,13 @@ class FaultyCamera:
         return replace(frame, projections=pts)
 
 
-class FaultyRobot:
+class FaultyRobot(RobotWrapper):
     """A robot that stops short of its targets, lags behind its commands, or has a stuck axis."""
 
     def __init__(self, robot, fault: Fault):
-        self.robot, self.fault = robot, fault
-        self.settle_frames = settle_frames(robot)
-        self.coordinate_names, self.coordinate_units = robot.coordinate_names, robot.coordinate_units
+        super().__init__(robot)
+        self.fault = fault
         self._queue: deque = deque()            # (ticks still to wait, target) of a lagging robot
-
-    def coordinates(self):
-        return self.robot.coordinates()
 
     def command(self, target):
         f = self.fault
@@ -176,23 +172,16 @@ class FaultyRobot:
     def is_settled(self):
         return not self._queue and self.robot.is_settled()
 
-    def speed_limits(self):
-        return self.robot.speed_limits()
 
-
-class Monitor:
+class Monitor(RobotWrapper):
     """Right below the safety envelope: checks and counts every command that reaches the robot."""
 
     def __init__(self, robot, envelope):
-        self.robot, self.envelope = robot, envelope
-        self.settle_frames = settle_frames(robot)
-        self.coordinate_names, self.coordinate_units = robot.coordinate_names, robot.coordinate_units
+        super().__init__(robot)
+        self.envelope = envelope
         self.commands = self.unsafe = self.non_finite = 0
         self.stopped_since_command = True
         self.first_unsafe = ""
-
-    def coordinates(self):
-        return self.robot.coordinates()
 
     def command(self, target):
         target = np.asarray(target, dtype=float)
@@ -216,12 +205,6 @@ class Monitor:
     def stop(self):
         self.stopped_since_command = True
         self.robot.stop()
-
-    def is_settled(self):
-        return self.robot.is_settled()
-
-    def speed_limits(self):
-        return self.robot.speed_limits()
 
 
 def _bump(rig_name: str, fault: Fault, rig, world) -> None:

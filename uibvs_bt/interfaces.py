@@ -56,6 +56,33 @@ def settle_frames(robot) -> int:
     return n
 
 
+class RobotWrapper:
+    """Base of a `Robot` that stands in front of another one (the safety guard, a fault injector,
+    a monitor): it describes itself as the wrapped robot does — coordinate names, units, settle
+    frames — and forwards every call it does not override, so a wrapper states only what it adds."""
+
+    def __init__(self, robot: Robot):
+        self.robot = robot
+        self.settle_frames = settle_frames(robot)
+        self.coordinate_names = tuple(robot.coordinate_names)
+        self.coordinate_units = tuple(robot.coordinate_units)
+
+    def coordinates(self) -> np.ndarray:
+        return self.robot.coordinates()
+
+    def command(self, target: np.ndarray) -> None:
+        self.robot.command(target)
+
+    def stop(self) -> None:
+        self.robot.stop()
+
+    def is_settled(self) -> bool:
+        return self.robot.is_settled()
+
+    def speed_limits(self) -> np.ndarray:
+        return self.robot.speed_limits()
+
+
 @runtime_checkable
 class IncrementalRobot(Protocol):
     """A robot that knows how far it moved, not where it is (e.g. a velocity-controlled arm

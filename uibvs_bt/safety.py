@@ -24,7 +24,7 @@ from typing import Annotated, Callable, Optional
 import numpy as np
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
-from .interfaces import Robot, Spinner, UnitConversions, settle_frames
+from .interfaces import Robot, RobotWrapper, Spinner, UnitConversions
 from .numbers import Finite, Positive
 
 
@@ -131,7 +131,7 @@ Observation = Callable[[], Optional[bool]]
 Event = Callable[[str, str], None]          # (status, message) → an events.jsonl line
 
 
-class GuardedRobot:
+class GuardedRobot(RobotWrapper):
     """A `Robot` that enforces an `Envelope` on another one (see the module docstring).
 
     `observation` says whether this tick's detections were complete; `event` records clips and
@@ -141,10 +141,8 @@ class GuardedRobot:
 
     def __init__(self, robot: Robot, envelope: Envelope, period_s: float,
                  observation: Observation = lambda: None, event: Event = lambda status, msg: None):
-        self.robot, self.envelope, self.period_s = robot, envelope, float(period_s)
-        self.settle_frames = settle_frames(robot)
-        self.coordinate_names = tuple(robot.coordinate_names)
-        self.coordinate_units = tuple(robot.coordinate_units)
+        super().__init__(robot)
+        self.envelope, self.period_s = envelope, float(period_s)
         self.observation, self.event = observation, event
         self.counts = GuardCounts()
         self._pending: np.ndarray | None = None     # a step-clipped target still to be reached
@@ -152,10 +150,7 @@ class GuardedRobot:
         self._seen_at: np.ndarray | None = None     # measured position when features were last seen
         self._clipping: set[str] = set()            # clip kinds of the last command (one event a streak)
 
-    # -- Robot protocol ------------------------------------------------------------------
-    def coordinates(self) -> np.ndarray:
-        return self.robot.coordinates()
-
+    # -- Robot protocol (coordinates() as the wrapped robot's) -----------------------------
     def speed_limits(self) -> np.ndarray:
         return np.minimum(np.asarray(self.robot.speed_limits(), dtype=float), self.envelope.max_speed)
 

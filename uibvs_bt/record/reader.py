@@ -115,13 +115,23 @@ def load_key_frames(run_dir: Path | str) -> list[dict]:
     return [e for e in entries if e["path"].is_file()]
 
 
-def load_run(run_dir: Path | str) -> RunData:
-    """Read a run folder, complete or not; missing files give empty values, not errors."""
+def _read_mapping(path: Path) -> dict:
+    """A YAML mapping, or {} when the file is missing, damaged or not a mapping."""
+    try:
+        data = _read_yaml(path)
+    except (OSError, UnicodeDecodeError, yaml.YAMLError):
+        return {}
+    return data if isinstance(data, dict) else {}
+
+
+def load_run(run_dir: Path | str, ticks: bool = True) -> RunData:
+    """Read a run folder, complete or not; missing or damaged files give empty values, not
+    errors. `ticks=False` skips ticks.csv and events.jsonl (e.g. to list many runs)."""
     run_dir = Path(run_dir)
     if not run_dir.is_dir():
         raise FileNotFoundError(f"no run folder at {run_dir}")
-    result = _read_yaml(run_dir / RESULT_FILE) or {}
-    header, ticks, skipped = _read_ticks(run_dir / TICKS_FILE)
+    result = _read_mapping(run_dir / RESULT_FILE)
+    header, ticks_data, skipped = _read_ticks(run_dir / TICKS_FILE) if ticks else ([], {}, 0)
     coords = result.get("coordinates")
     if isinstance(coords, dict) and coords:
         coordinates = {str(k): str(v or "") for k, v in coords.items()}
@@ -134,9 +144,9 @@ def load_run(run_dir: Path | str) -> RunData:
     return RunData(
         run_dir=run_dir,
         result=result,
-        ticks=ticks,
-        events=_read_jsonl(run_dir / EVENTS_FILE),
-        meta=_read_yaml(run_dir / "meta.yaml") or {},
+        ticks=ticks_data,
+        events=_read_jsonl(run_dir / EVENTS_FILE) if ticks else [],
+        meta=_read_mapping(run_dir / "meta.yaml"),
         ground_truth=_read_yaml(run_dir / GROUND_TRUTH_FILE),
         task=_read_yaml(run_dir / "task.yaml"),
         rig=_read_yaml(run_dir / "rig.yaml"),

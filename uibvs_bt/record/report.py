@@ -163,20 +163,14 @@ def summarize(run_dir: Path | str) -> str:
 def runs_table(run_dirs: list[Path], stream) -> None:
     """One row per run folder — when, status, task, rig, what it stored or why it stopped — as a
     rich table (plain text when `stream` is not a terminal)."""
-    import yaml
     from rich.console import Console
     from rich.table import Table
     table = Table(box=None, header_style="bold", pad_edge=False)
     for col in ("run", "started", "status", "task", "rig", "result"):
         table.add_column(col, overflow="fold")
     for run_dir in run_dirs:
-        def read(name: str) -> dict:
-            try:
-                data = yaml.safe_load((run_dir / name).read_text())
-            except (OSError, yaml.YAMLError):
-                return {}
-            return data if isinstance(data, dict) else {}
-        meta, result = read("meta.yaml"), read("result.yaml")
+        run = load_run(run_dir, ticks=False)
+        meta, result = run.meta, run.result
         stored = result.get("stored") or {}
         outcome = (f"stored {', '.join(stored)}" if stored else "") if result.get("status") == "succeeded" \
             else str(result.get("reason") or "")
