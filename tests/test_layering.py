@@ -13,7 +13,8 @@ FORBIDDEN_IN_CORE = {"uibvs_sim", "uibvs_plugins", "uibvs_learned", "uibvs_exper
 # import name -> folder of every project package
 PACKAGES = {"uibvs_bt": "uibvs_bt", "uibvs_sim": "sim", "uibvs_plugins": "plugins", "uibvs_learned": "learned",
             "uibvs_experiments": "experiments"}
-CORE_FOR_EXTENSIONS = {"uibvs_bt.interfaces", "uibvs_bt.servo"}    # what sim/plugins/learned may use of the core
+# what sim/plugins/learned may use of the core (capture: the grabber thread live camera plugins use)
+CORE_FOR_EXTENSIONS = {"uibvs_bt.interfaces", "uibvs_bt.servo", "uibvs_bt.capture"}
 SERVO_ALLOWED = {"numpy", "scipy", "__future__", "abc", "collections", "dataclasses", "enum",
                  "typing", "math"}
 

@@ -243,7 +243,9 @@ class Clock(Protocol):
 
 
 class WallClock:
-    """Real-time clock: `wait_next()` sleeps until the next frame period boundary."""
+    """Real-time clock: `wait_next()` sleeps until the next frame period boundary. A tick that
+    ends after that boundary is a late tick (counted in `late_ticks`): the next one starts at once,
+    on the newest frames, rather than trying to catch up."""
 
     def __init__(self, period_s: float):
         if not period_s > 0:
@@ -251,15 +253,24 @@ class WallClock:
         self.period_s = float(period_s)
         self._t0 = time.monotonic()
         self._next = self._t0 + self.period_s
+        self.late_ticks = 0
+
+    @property
+    def epoch(self) -> float:
+        """time.monotonic() at the clock's zero (for frame timestamps on the same clock)."""
+        return self._t0
 
     def now(self) -> float:
         return time.monotonic() - self._t0
 
     def wait_next(self) -> None:
-        delay = self._next - time.monotonic()
-        if delay > 0:
-            time.sleep(delay)
-        self._next = max(self._next + self.period_s, time.monotonic())
+        now = time.monotonic()
+        if self._next > now:
+            time.sleep(self._next - now)
+            self._next += self.period_s            # on schedule: no drift from sleep's overshoot
+        else:
+            self.late_ticks += 1
+            self._next = now + self.period_s       # start the next tick now, due a period later
 
 
 @dataclass

@@ -257,6 +257,29 @@ class TaskRun:
         self.rig.clock.wait_next()
         return None
 
+    def timing(self) -> dict:
+        """Real-time figures when the rig has them: ticks that overran their frame period (a
+        wall clock's `late_ticks`) and, per live camera, frames captured, used and dropped."""
+        out: dict = {}
+        late = getattr(self.rig.clock, "late_ticks", None)
+        if late is not None:
+            out["late_ticks"] = int(late)
+        frames = {name: vars(cam.frame_counts()) for name, cam in self.rig.cameras.items()
+                  if callable(getattr(cam, "frame_counts", None))}
+        if frames:
+            out["frames"] = frames
+        return out
+
+    def close_cameras(self) -> None:
+        """Stop live cameras' grabber threads (simulated cameras have nothing to close)."""
+        for cam in self.rig.cameras.values():
+            close = getattr(cam, "close", None)
+            if callable(close):
+                try:
+                    close()
+                except Exception:           # closing must never cost the run its records
+                    pass
+
     def _loop(self) -> tuple[str, str]:
         with _Interrupt() as interrupt:
             while True:
@@ -284,6 +307,8 @@ class TaskRun:
             self.bar.close()
             self.key_frames.close()
             summary = {"ticks": self.tick, "sim_time_s": float(self.rig.clock.now())}
+            summary.update(self.timing())
+            self.close_cameras()
             self.recorder.finish(status, reason, summary, plots=self.plots)
         stored = {k: {"values": v.values, "units": v.units} for k, v in self.ctx.stored.items()}
         return RunResult(status, reason, self.run_dir, self.tick, float(self.rig.clock.now()), stored,
