@@ -105,8 +105,9 @@ def test_rendered_run_keeps_first_and_last_frame_of_each_servo_leaf(rendered_run
     # Per tick, what each detector found in each camera: the tool's path comes from here.
     lines = load_detections(rendered_run)
     assert len(lines) >= 30                    # ticks that looked at a camera (not every probe tick does)
-    tips = [ln["cameras"]["side"]["forceps_tip"]["points"][0] for ln in lines
-            if "forceps_tip" in ln["cameras"].get("side", {})]
+    side = [ln["cameras"]["side"]["forceps_tip"] for ln in lines if "forceps_tip" in ln["cameras"].get("side", {})]
+    tips = [d["points"][0] for d in side if "points" in d]
+    assert all(isinstance(d["missed"], str) and d["missed"] for d in side if "points" not in d)   # with why
     assert len(tips) >= 20 and np.ptp(np.asarray(tips), axis=0).max() > 3    # it moved
 
 

@@ -32,8 +32,9 @@ from .tree.spec import TaskSpec
 EXIT_OK, EXIT_FAILED, EXIT_INVALID, EXIT_INTERRUPTED = 0, 1, 2, 130
 
 
-def _found(detections: dict) -> dict[str, dict[str, dict]]:
-    """This tick's found detections as plain data for detections.jsonl (camera → role → points, angle)."""
+def _detections_data(detections: dict) -> dict[str, dict[str, dict]]:
+    """This tick's detections as plain data for detections.jsonl: camera → role → points (and
+    angle) when found, else the detector's reason for not finding it."""
     out: dict[str, dict[str, dict]] = {}
     for cam, by_role in detections.items():
         for role, det in by_role.items():
@@ -41,7 +42,9 @@ def _found(detections: dict) -> dict[str, dict[str, dict]]:
                 entry = {"points": np.atleast_2d(det.points).tolist()}
                 if det.angle is not None:
                     entry["angle"] = float(det.angle)
-                out.setdefault(cam, {})[role] = entry
+            else:
+                entry = {"missed": det.reason or "not found"}
+            out.setdefault(cam, {})[role] = entry
     return out
 
 
@@ -241,7 +244,7 @@ class TaskRun:
         tel.leaf = leaf
         self.recorder.tick(t, tick, leaf, self.robot.coordinates(), _vec(tel.target), _vec(tel.features),
                            _vec(tel.goal), tel.error_px, tel.condition, tel.error_deg)
-        self.recorder.detections(t, tick, _found(ctx.tick_detections()))
+        self.recorder.detections(t, tick, _detections_data(ctx.tick_detections()))
         self.record_events(t)
         self.bar.update(tick, t, leaf, tel.error_px, tel.error_deg)
         if self.on_tick is not None:

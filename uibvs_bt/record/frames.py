@@ -27,7 +27,9 @@ def annotate(image: np.ndarray, detections: dict[str, object]) -> np.ndarray:
             cv2.putText(out, role, (int(det.points[0][0]) + 5 * scale, int(det.points[0][1]) - 4 * scale),
                         cv2.FONT_HERSHEY_SIMPLEX, 0.3 * scale, colour, 1, cv2.LINE_AA)
         else:
-            cv2.putText(out, f"{role}: not found", (4, y_text), cv2.FONT_HERSHEY_SIMPLEX, 0.3 * scale,
+            why = getattr(det, "reason", "") or ""
+            why = f" ({why[:60]}{'...' if len(why) > 60 else ''})" if why else ""
+            cv2.putText(out, f"{role}: not found{why}", (4, y_text), cv2.FONT_HERSHEY_SIMPLEX, 0.3 * scale,
                         colour, 1, cv2.LINE_AA)
             y_text += 12 * scale
     return out

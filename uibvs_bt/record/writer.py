@@ -242,7 +242,8 @@ class RunRecorder:
 
     def detections(self, time_s: float, tick: int, found: dict[str, dict[str, dict]]) -> None:
         """Buffer one detections.jsonl line: camera → detector role → {"points": [[u, v], …],
-        "angle": rad} for what was found this tick (misses are left out). Written with the ticks."""
+        "angle": rad} for what was found this tick, {"missed": reason} for what was not. Written
+        with the ticks."""
         if self._finished:
             raise RuntimeError(f"recorder for {self._dir} is finished; detections() after finish()")
         if not found:
