@@ -358,3 +358,20 @@ def test_image_rig_matches_the_ground_truth_rig():
                     assert np.linalg.norm(got.points[0] - want.points[0]) < 0.8, (cam.name, name)
     finally:
         rig.robot.world.close()
+
+
+@pytest.mark.parametrize("off", [-5.0, -3.0, 3.0])
+def test_tip_search_moves_when_the_rough_end_was_off(off):
+    """The tip fit searches a few px around the rough end the band predicts; when the best fit is
+    on the edge of that range (seen in EXP-2, seed 108: the overhead tip lost for 60 frames at the
+    start of an approach, "not bracketed"), it moves the search instead of giving up — and finds
+    the same tip as from the right start."""
+    from uibvs_plugins.detectors.screwdriver import _fit_tip
+    yy, xx = np.mgrid[0:100, 0:140]
+    p0, t, w, ratio, s_tip = np.array([20.0, 50.3]), np.array([1.0, 0.0]), 4.0, 0.3, 60.4
+    s, lat = xx - p0[0], np.abs(yy - p0[1])
+    tool = (s <= s_tip) & (s >= -10) & (lat <= np.minimum(w, np.tan(np.radians(30)) * (s_tip - s) + ratio * w))
+    right = _fit_tip(tool, p0, t, s_tip, w, ratio)
+    assert "not bracketed" in _fit_tip(tool, p0, t, s_tip + off, w, ratio, shifts=0)
+    moved = _fit_tip(tool, p0, t, s_tip + off, w, ratio)
+    assert abs(moved[0] - right[0]) < 0.05 and abs(right[0] - s_tip) < 0.3

@@ -410,8 +410,13 @@ def _taper_slope(band_len_px: float, half_width_px: float, cfg: ToolConfig) -> f
 
 
 def _fit_tip(tool: np.ndarray, p0: np.ndarray, t: np.ndarray, s_end: float, half_width: float,
-             point_ratio: float, k_prior: float | None = None, k_tol: float = 0.0) -> tuple[float, float] | str:
+             point_ratio: float, k_prior: float | None = None, k_tol: float = 0.0,
+             shifts: int = 2) -> tuple[float, float] | str:
     """Axial coordinate of the tip on the axis p0 + s·t and its spread.
+
+    The search covers s_end − 2 … s_end + 2.5 px around the rough end; when the best fit lies on
+    an edge of that range (the rough end was off, e.g. a foreshortened band), the search moves by
+    2 px that way, at most `shifts` times, so a tip is never reported on a search boundary.
 
     Model: a taper symmetric about the axis, ending flat at s_tip with half-width
     point_ratio × half_width (the blunt point), flanks of slope k: pixel centres with
@@ -460,7 +465,12 @@ def _fit_tip(tool: np.ndarray, p0: np.ndarray, t: np.ndarray, s_end: float, half
         return f"tip does not look like a taper ({int(best)} of {len(obs)} pixels disagree with the best taper)"
     i, j = np.nonzero(miss == best)
     st = s_grid[i]
-    if (i.min() == 0 and s_grid[0] <= lo_s + 1e-9) or (i.max() == len(s_grid) - 1 and s_grid[-1] >= hi_s - 1e-9):
+    at_lo = i.min() == 0 and s_grid[0] <= lo_s + 1e-9
+    at_hi = i.max() == len(s_grid) - 1 and s_grid[-1] >= hi_s - 1e-9
+    if at_lo or at_hi:
+        if shifts > 0 and at_lo != at_hi:
+            return _fit_tip(tool, p0, t, s_end + (2.0 if at_hi else -2.0), half_width, point_ratio,
+                            k_prior, k_tol, shifts - 1)
         return "tip taper not bracketed (search range too small)"
     std = float(np.sqrt(np.var(st) + step ** 2 / 12))
     return float(st.mean()), std
