@@ -200,10 +200,11 @@ class TaskRun:
         a tick without frames, e.g. after settling: then its latest frames are the last)."""
         frames = self.ctx.tick_frames()
         if frames:
-            self._latest_view[id(node)] = (self.tick, t, frames, self.ctx.tick_detections())
-        if changed and status == Status.RUNNING and frames:
-            self.key_frames.save(self.tick, t, node.name, "first", frames, self.ctx.tick_detections())
-        elif changed and status != Status.RUNNING:
+            dets = self.ctx.tick_detections()
+            self._latest_view[id(node)] = (self.tick, t, frames, dets)
+            if changed and status == Status.RUNNING:
+                self.key_frames.save(self.tick, t, node.name, "first", frames, dets)
+        if changed and status != Status.RUNNING:
             latest = self._latest_view.pop(id(node), None)
             if latest is not None:
                 tick, time_s, last_frames, dets = latest

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from .layout import HTML_FILE
-from .reader import RunData, load_detections, load_key_frames, load_run
+from .reader import RunData, leaf_segments, load_detections, load_key_frames, load_run
 from .report import summarize
 
 __all__ = ["write_html"]
@@ -194,17 +194,12 @@ def _key_frames(key_frames: list[dict]) -> str:
 
 
 def _leaf_spans(run: RunData) -> list[tuple[float, float, str]]:
+    """(start, end, leaf) in run time; a span lasts until the next one starts."""
     t = run.ticks.get("time_s")
-    leaves = run.ticks.get("leaf") or []
     if t is None or not len(t):
         return []
-    spans, start = [], 0
-    for i in range(1, len(leaves) + 1):
-        if i == len(leaves) or leaves[i] != leaves[start]:
-            end = float(t[i]) if i < len(t) else float(t[-1])
-            spans.append((float(t[start]), end, leaves[start]))
-            start = i
-    return spans
+    return [(float(t[a]), float(t[b + 1] if b + 1 < len(t) else t[b]), leaf)
+            for a, b, leaf in leaf_segments(list(run.ticks.get("leaf") or []))]
 
 
 def _timeline_svg(run: RunData) -> str:

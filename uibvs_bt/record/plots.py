@@ -22,7 +22,7 @@ from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 
-from .reader import RunData, load_run  # noqa: E402
+from .reader import RunData, leaf_segments, load_run  # noqa: E402
 
 __all__ = ["make_plots"]
 
@@ -49,17 +49,6 @@ def _label(name: str, unit: str) -> str:
 
 
 # ---------------------------------------------------------------------- leaf shading
-def _leaf_segments(leaves: list[str]) -> list[tuple[int, int, str]]:
-    """Contiguous runs of the same leaf as (first index, last index, leaf)."""
-    segs = []
-    start = 0
-    for i in range(1, len(leaves) + 1):
-        if i == len(leaves) or leaves[i] != leaves[start]:
-            segs.append((start, i - 1, leaves[start]))
-            start = i
-    return segs
-
-
 _DIGITS = re.compile(r"\d+")
 
 
@@ -109,7 +98,7 @@ def _shade_leaves(ax, t: np.ndarray, leaves: list[str], alpha: float = 0.15,
     groups = _leaf_groups(leaves)
     colors = _leaf_colors(groups)
     handles: dict[str, object] = {}
-    for a, b, leaf in _leaf_segments(list(leaves)):
+    for a, b, leaf in leaf_segments(list(leaves)):
         entry = groups[leaf or "(no leaf)"]
         color = colors[entry]
         # A segment spans until the next segment starts, so one-tick leaves stay visible.

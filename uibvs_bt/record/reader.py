@@ -14,7 +14,7 @@ import yaml
 from .layout import (DETECTIONS_FILE, EVENTS_FILE, GROUND_TRUTH_FILE, KEYFRAMES_DIR, RESULT_FILE,
                      TEXT_COLUMNS, TICKS_FILE, column_name)
 
-__all__ = ["RunData", "load_run", "load_detections", "load_key_frames"]
+__all__ = ["RunData", "load_run", "load_detections", "load_key_frames", "leaf_segments"]
 
 
 @dataclass
@@ -154,4 +154,15 @@ def load_run(run_dir: Path | str, ticks: bool = True) -> RunData:
         columns=header,
         skipped_rows=skipped,
     )
+
+
+def leaf_segments(leaves: list[str]) -> list[tuple[int, int, str]]:
+    """Contiguous runs of the same leaf as (first index, last index, leaf)."""
+    segs = []
+    start = 0
+    for i in range(1, len(leaves) + 1):
+        if i == len(leaves) or leaves[i] != leaves[start]:
+            segs.append((start, i - 1, leaves[start]))
+            start = i
+    return segs
 

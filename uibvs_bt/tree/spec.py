@@ -681,8 +681,7 @@ class TaskFile:
 def read_task_file(path) -> TaskFile:
     """Read a task file with the same bounded, checked read validation uses."""
     path = Path(path)
-    with gc_paused():
-        doc, diags = load_yaml_file(path)
+    doc, diags = load_yaml_file(path)
     return TaskFile(path, doc, diags)
 
 
