@@ -171,6 +171,20 @@ class Frame:
     time_s: float
     image: np.ndarray | None = None
     projections: dict[str, np.ndarray] = field(default_factory=dict)
+    origin: tuple[int, int] = (0, 0)           # (x, y) of image[0, 0] in the camera's full image
+    full_size: tuple[int, int] | None = None   # (width, height) of the full image; None: this image's
+
+    def crop(self, box: tuple[int, int, int, int]) -> "Frame":
+        """The part x0 ≤ x < x1, y0 ≤ y < y1 of this frame (a view, not a copy), knowing where it lies.
+
+        A detector run on a crop reports pixels of the crop; a detector that needs absolute image
+        positions (e.g. a screw's expected place) adds `origin` and reads `full_size`."""
+        x0, y0, x1, y1 = box
+        h, w = self.image.shape[:2]
+        shift = np.array([x0, y0], float)
+        projections = {k: np.asarray(v, float) - shift for k, v in self.projections.items()}
+        return Frame(self.camera, self.index, self.time_s, self.image[y0:y1, x0:x1], projections,
+                     (self.origin[0] + x0, self.origin[1] + y0), self.full_size or (w, h))
 
 
 @runtime_checkable
@@ -189,7 +203,9 @@ class Detection:
 
     A detector that cannot find its target returns ``found=False`` with a `reason`, never a
     made-up point. `angle` is the image angle (radians, atan2(dv, du)) for detectors of a
-    direction (e.g. a shaft, or the axis from points[0] to points[1]).
+    direction (e.g. a shaft, or the axis from points[0] to points[1]). `support`, when a detector
+    gives it, is the box of pixels its result depended on (the patch it fitted with the margins
+    its filters read): the run then tracks the feature in a window around it (`uibvs_bt.tracking`).
     """
 
     found: bool
@@ -197,6 +213,7 @@ class Detection:
     angle: float | None = None
     confidence: float = 1.0
     reason: str = ""
+    support: tuple[int, int, int, int] | None = None   # (x0, y0, x1, y1): the pixels the result read
 
     @classmethod
     def not_found(cls, reason: str) -> "Detection":

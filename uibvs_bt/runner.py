@@ -263,7 +263,9 @@ class TaskRun:
 
     def timing(self) -> dict:
         """Real-time figures when the rig has them: ticks that overran their frame period (a
-        wall clock's `late_ticks`) and, per live camera, frames captured, used and dropped."""
+        wall clock's `late_ticks`), per live camera frames captured, used and dropped, and per
+        detector role how its detections were made (in a tracking window, recovered on the full
+        frame after a window missed, or full frame)."""
         out: dict = {}
         late = getattr(self.rig.clock, "late_ticks", None)
         if late is not None:
@@ -272,6 +274,9 @@ class TaskRun:
                   if callable(getattr(cam, "frame_counts", None))}
         if frames:
             out["frames"] = frames
+        windows = self.ctx.windows.summary()
+        if windows:
+            out["windows"] = windows
         return out
 
     def close_cameras(self) -> None:

@@ -15,8 +15,9 @@ from typing import Any, Callable
 
 import numpy as np
 
-from ..interfaces import Camera, Clock, Detection, Detector, Frame, Robot, detect_all
+from ..interfaces import Camera, Clock, Detection, Detector, Frame, Robot
 from ..safety import Envelope, GuardedRobot, guard_robot
+from ..tracking import TrackingWindows
 
 
 @dataclass
@@ -104,7 +105,8 @@ class RunContext:
 
     Leaves reach the robot as `robot`, a `GuardedRobot` that enforces the rig's safety envelope.
     Frames whose timestamp is not newer than the camera's previous one (stale) and detections
-    with non-finite values count as not found. `event(time_s, node, status, message)` records
+    with non-finite values count as not found. Detectors that report their support are tracked
+    in windows (`windows`, see `uibvs_bt.tracking`). `event(time_s, node, status, message)` records
     what the guard and the frame watchdog did."""
 
     def __init__(self, rig: Rig, store: Callable[[str, dict, dict, dict], None] | None = None,
@@ -124,6 +126,7 @@ class RunContext:
         self._last_time: dict[str, float] = {}           # camera → timestamp of its last fresh frame
         self._detections: dict[tuple[str, tuple[str, ...]], list[Detection]] = {}
         self._steering_seen: bool | None = None
+        self.windows = TrackingWindows()                 # where each detector role last found its feature
         envelope = rig.envelope or Envelope.resolve(None, rig.robot.coordinate_names, rig.clock.period_s)
         self.robot: GuardedRobot = guard_robot(rig.robot, envelope, rig.clock.period_s,
                                                observation=lambda: self._steering_seen,
@@ -176,7 +179,7 @@ class RunContext:
         key = (detector, cameras)
         if key not in self._detections:
             frames = self.frames(cameras)
-            found = detect_all(self.rig.detectors[detector], frames)
+            found = self.windows.detect(detector, self.rig.detectors[detector], frames)
             self._detections[key] = [self._checked(detector, f.camera, d) for f, d in zip(frames, found)]
         return self._detections[key]
 

@@ -49,7 +49,8 @@ class ImageServo(AxesLeaf):
         goal_detector: OptionalRole("detectors") = Field(
             None, description="re-detect the goal with this detector while servoing, so the goal "
                               "follows a camera that was moved (default: the goal key stays fixed)")
-        redetect_every: int = Field(1, ge=1, description="ticks between goal re-detections")
+        redetect_every: int = Field(10, ge=1, description="ticks between goal re-detections: a static goal is "
+                                                          "re-verified at a low rate, not every tick")
         rest_frames: int = Field(5, ge=0, description="noise-aware servoing: watch the tool this many frames "
                                                       "at rest first and measure its noise σ (>= 2; 0 turns "
                                                       "it off: the paper's plain thresholds)")
