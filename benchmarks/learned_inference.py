@@ -25,6 +25,12 @@ error's std per image axis and the mean and max change of the error between neig
 A servo cannot settle closer than that jitter (why `rigs/dissector_learned.yaml` sets
 tolerance_px 0.5).
 
+    python benchmarks/learned_inference.py --runtimes
+
+The two runtimes of the learned detectors on the same frames: onnxruntime (the default) and
+torch, for the whole-image model and for a tracked keypoint (the fine stage alone on a window),
+ms per frame pair and the largest difference of their points.
+
     python benchmarks/learned_inference.py --scene screwcell [--frames 12] [--angle 90] [--views 1]
 
 EXP-2 instead: the rendered UR10 cell of rigs/screwcell_rendered.yaml (640x480, cameras
@@ -100,6 +106,56 @@ def _jitter(args) -> int:
             print(f"{goal.split('_')[0]:6} {k:18} {sd[0]:8.2f} /{sd[1]:5.2f} {sd[2]:7.2f} /{sd[3]:5.2f} "
                   f"{np.nanmean(step):11.2f} {np.nanmax(step):10.2f}")
     world.close()
+    return 0
+
+
+def _runtimes(args) -> int:
+    """onnxruntime against torch on the same frames: ms per frame pair for the whole-image model
+    (coarse + fine passes) and for a tracked keypoint (the fine stage alone on the 128 px window
+    a run crops around the last point), and the largest difference of their points."""
+    from uibvs_learned.plugin import LearnedKeypoint
+
+    frames_n = args.frames or 20
+    ds = generate(2 * frames_n, seed=args.seed, recipe=args.recipe, progress=False)
+    k = ds.names.index("forceps_tip")
+    frames = [Frame(str(c), i, 0.0, img) for i, (img, c) in enumerate(zip(ds.images, ds.cameras))]
+    pairs = [[frames[i], frames[i + 1]] for i in range(0, len(frames) - 1, 2)]
+
+    def window(f, i):                      # the window a run would cut around last frame's point
+        h, w = f.image.shape[:2]
+        u, v = np.round(ds.keypoints[i, k]).astype(int)
+        return f.crop((max(u - 64, 0), max(v - 64, 0), min(u + 64, w), min(v + 64, h)))
+    visible = [i for i in range(len(frames)) if ds.visible[i, k]]
+    crops = [window(frames[i], i) for i in visible]
+    crop_pairs = [crops[j:j + 2] for j in range(0, len(crops) - 1, 2)]
+    dets = {rt: LearnedKeypoint({"weights": args.weights, "keypoint": "forceps_tip", "threads": args.threads or 1,
+                                 "runtime": rt}) for rt in ("torch", "onnxruntime")}
+    out = {}
+    for rt, det in dets.items():
+        cache = det._shared.results
+
+        def fresh(fn, cache=cache):
+            def call():
+                cache.clear()
+                return fn()
+            return call
+        t_full = _mean_time([fresh(lambda p=p, d=det: d.detect_batch(p)) for p in pairs])
+        t_crop = _mean_time([lambda p=p, d=det: d.detect_batch(p) for p in crop_pairs])
+        cache.clear()
+        full = det.detect_batch(frames)
+        tracked = det.detect_batch(crops)
+        out[rt] = (t_full, t_crop, full, tracked)
+    print(f"learned forceps_tip, {len(pairs)} frame pairs ({args.recipe}), {args.threads or 1} thread(s)")
+    print(f"{'runtime':12} {'whole frame ms/pair':>20} {'tracked window ms/pair':>23}")
+    for rt, (tf, tc, _, _) in out.items():
+        print(f"{rt:12} {1e3 * tf:20.2f} {1e3 * tc:23.2f}")
+
+    def diff(a, b):
+        d = [float(np.max(np.abs(x.points - y.points))) for x, y in zip(a, b) if x.found and y.found]
+        return max(d) if d else float("nan")
+    (tf0, tc0, f0, c0), (tf1, tc1, f1, c1) = out["torch"], out["onnxruntime"]
+    print(f"onnxruntime / torch time: whole frame {tf1 / tf0:.2f}, tracked {tc1 / tc0:.2f}; largest point "
+          f"difference: whole frame {diff(f0, f1):.4f} px, tracked {diff(c0, c1):.4f} px")
     return 0
 
 
@@ -221,9 +277,13 @@ def main(argv=None) -> int:
     ap.add_argument("--angle", type=float, default=90.0, help="screwcell: degrees between the cameras")
     ap.add_argument("--views", type=int, default=1, help="the learned detectors' fine-stage views")
     ap.add_argument("--jitter", action="store_true", help="dissector: the tip detectors' jitter as the tip moves")
+    ap.add_argument("--runtimes", action="store_true", help="dissector: onnxruntime against torch, whole frames "
+                                                            "and tracked windows")
     args = ap.parse_args(argv)
     if args.jitter:
         return _jitter(args)
+    if args.runtimes:
+        return _runtimes(args)
     if args.scene == "screwcell":
         args.frames = args.frames or 12
         return _screwcell(args)

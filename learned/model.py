@@ -323,6 +323,7 @@ class KeypointModel(nn.Module):
         self.coarse = HeatmapNet(len(self.keypoints), config.coarse)
         self.fine = HeatmapNet(len(self.keypoints), config.fine)
         self.meta: dict = {}
+        self.stages = None        # inference on onnxruntime sessions (`runtime.OnnxStages`); None = torch
 
     @property
     def device(self) -> torch.device:
@@ -354,6 +355,26 @@ class KeypointModel(nn.Module):
         pts, logp = soft_argmax(logits, self.config.fine.out_stride)
         return pts, pres, logp
 
+    def _infer_coarse(self, small_u8: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Inference: coarse points (B, K, 2, work px, float64) and presence probabilities (B, K)."""
+        f = self.config.coarse_downsample
+        if self.stages is None:
+            cpts, cpres, _ = self.coarse_forward(small_u8)
+            return cpts.cpu().numpy().astype(np.float64), torch.sigmoid(cpres).cpu().numpy().astype(np.float64)
+        from .runtime import normalise_np, soft_argmax_np
+        logits, pres = self.stages.coarse(normalise_np(small_u8))
+        pts = soft_argmax_np(logits, self.config.coarse.out_stride)
+        return pts * f + 0.5 * (f - 1), _sigmoid(pres)
+
+    def _infer_fine(self, crops_u8: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Inference: fine points (N, K, 2, crop px, float64) and presence logits (N, K)."""
+        if self.stages is None:
+            fpts, fpres, _ = self.fine_forward(crops_u8)
+            return fpts.cpu().numpy().astype(np.float64), fpres.cpu().numpy()
+        from .runtime import normalise_np, soft_argmax_np
+        logits, pres = self.stages.fine(normalise_np(crops_u8))
+        return soft_argmax_np(logits, self.config.fine.out_stride), pres
+
     def fine_points(self, work: np.ndarray, image_index: np.ndarray, centres: np.ndarray,
                     views: int = 1) -> tuple[np.ndarray, np.ndarray]:
         """Fine-net points (N, K, 2, work px) and presence logits (N, K) of crops centred on
@@ -363,17 +384,16 @@ class KeypointModel(nn.Module):
         so a servo's frame-to-frame jitter shrinks at `views`× the fine-net cost."""
         origins = crop_origins(centres)
         if views <= 1:
-            fpts, fpres, _ = self.fine_forward(cut_crops(work, image_index, origins))
-            return fpts.cpu().numpy().astype(np.float64) + origins[:, None, :], fpres.cpu().numpy()
+            fpts, fpres = self._infer_fine(cut_crops(work, image_index, origins))
+            return fpts + origins[:, None, :], fpres
         shifts = _VIEW_SHIFTS[:views]
         N, V = len(origins), len(shifts)
         o = (origins[None] + shifts[:, None, :]).reshape(V * N, 2)
         flip = np.repeat(np.arange(V) % 2 == 1, N)
-        fpts, fpres, _ = self.fine_forward(cut_crops(work, np.tile(image_index, V), o, flip=flip))
-        p = fpts.cpu().numpy().astype(np.float64)
+        p, fpres = self._infer_fine(cut_crops(work, np.tile(image_index, V), o, flip=flip))
         p[flip, :, 0] = (CROP_SIZE - 1) - p[flip, :, 0]
         p = (p + o[:, None, :]).reshape(V, N, -1, 2)
-        return np.median(p, axis=0), np.median(fpres.cpu().numpy().reshape(V, N, -1), axis=0)
+        return np.median(p, axis=0), np.median(fpres.reshape(V, N, -1), axis=0)
 
     @torch.no_grad()
     def detect(self, images: Sequence[np.ndarray], refine_passes: int | None = None,
@@ -384,9 +404,7 @@ class KeypointModel(nn.Module):
         self.eval()
         work, scale = to_work_size(images, self.config.work_size)
         B, K = len(work), len(self.keypoints)
-        cpts, cpres, _ = self.coarse_forward(downsample(work, self.config.coarse_downsample))
-        cpts = cpts.cpu().numpy().astype(np.float64)
-        c_conf = torch.sigmoid(cpres).cpu().numpy().astype(np.float64)
+        cpts, c_conf = self._infer_coarse(downsample(work, self.config.coarse_downsample))
         pts = cpts.copy()
         f_conf = np.ones((B, K))
         glob = np.array([k for k, name in enumerate(self.keypoints) if name not in self.config.windowed], np.int64)
@@ -411,6 +429,40 @@ class KeypointModel(nn.Module):
         def back(p):
             return (p + 0.5) * scale[:, None, :] - 0.5
         return KeypointResult(back(pts), conf, back(cpts), c_conf, f_conf, time.perf_counter() - t0)
+
+    @torch.no_grad()
+    def detect_at(self, images: Sequence[np.ndarray], centres: np.ndarray, scales: np.ndarray, keypoint: int,
+                  passes: int = 1, views: int = 1) -> tuple[np.ndarray, np.ndarray]:
+        """One global keypoint refined by the fine stage alone, from a known place: image n (any
+        part of a frame, at `scales[n]` frame px per work px) read in a crop centred on
+        `centres[n]` (that image's px), re-centred `passes` − 1 times → points (N, 2) in the
+        images' px and fine presence probabilities (N,). What a tracked keypoint needs: its place
+        is known from the last frame, so the coarse stage has nothing to add."""
+        work, start = [], []
+        for n, img in enumerate(images):
+            s = np.asarray(scales[n], float)
+            img = np.asarray(img)[..., :3]
+            h, w = img.shape[:2]
+            if not np.allclose(s, 1.0):
+                size = (max(int(round(w / s[0])), 1), max(int(round(h / s[1])), 1))
+                img = cv2.resize(img, size, interpolation=cv2.INTER_AREA if s[0] > 1 else cv2.INTER_LINEAR)
+            work.append(img)
+            start.append((np.asarray(centres[n], float) + 0.5) / s - 0.5)
+        N, passes = len(work), max(int(passes), 1)
+        centre, pres = np.array(start, float).reshape(N, 2), np.zeros(N)
+        one = np.zeros(1, np.int64)
+        for i in range(passes):
+            if views > 1 and i == passes - 1:    # shifted and mirrored views: per image (sizes differ)
+                for n in range(N):
+                    fp, fpres = self.fine_points(work[n][None], one, centre[n][None], views)
+                    centre[n], pres[n] = fp[0, keypoint], fpres[0, keypoint]
+                break
+            origins = crop_origins(centre)
+            crops = np.concatenate([cut_crops(work[n][None], one, origins[n][None]) for n in range(N)])
+            fpts, fpres = self._infer_fine(crops)          # every camera's crop in one batch
+            centre, pres = fpts[:, keypoint] + origins, fpres[:, keypoint]
+        s = np.asarray(scales, float).reshape(N, 2)
+        return (centre + 0.5) * s - 0.5, _sigmoid(pres)
 
     @torch.no_grad()
     def detect_windows(self, images: Sequence[np.ndarray], image_index, centres, passes: int | None = None,

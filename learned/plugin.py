@@ -67,18 +67,20 @@ class _SharedModel:
         self.lock = threading.Lock()
 
     @classmethod
-    def get(cls, weights: str, device: str, threads: int | None) -> "_SharedModel":
+    def get(cls, weights: str, device: str, threads: int | None, runtime: str = "onnxruntime") -> "_SharedModel":
         from .model import load_weights
         import torch
 
         if threads is not None:
             torch.set_num_threads(int(threads))
+        if runtime == "onnxruntime" and device != "cpu":
+            raise ValueError(f"runtime: onnxruntime runs the model on the CPU; for device {device!r} set runtime: torch")
         path = resolve_weights(weights)
         try:
             stat = path.stat()
-            key = (str(path.resolve()), stat.st_mtime_ns, stat.st_size, device)
+            key = (str(path.resolve()), stat.st_mtime_ns, stat.st_size, device, runtime, threads)
         except OSError:
-            key = (str(path), None, None, device)
+            key = (str(path), None, None, device, runtime, threads)
         with cls._lock:
             hit = cls._cache.get(key)
             if hit is None:
@@ -89,7 +91,11 @@ class _SharedModel:
                 if dev.type == "cuda" and not torch.cuda.is_available():
                     raise ValueError(f"device: {device!r} requested but CUDA is not available to torch "
                                      f"{torch.__version__} on this machine; use cpu")
-                hit = cls._cache[key] = cls(load_weights(weights, device))
+                model = load_weights(weights, device)
+                if runtime == "onnxruntime":
+                    from .runtime import onnx_stages
+                    model.stages = onnx_stages(model, path, threads)
+                hit = cls._cache[key] = cls(model)
             return hit
 
     def run(self, images: list[np.ndarray], refine_passes: int | None, views: int = 1):
@@ -229,12 +235,19 @@ class _ModelParams(BaseModel):
     (screw_head, screw_shank of screwcell_keypoints), which screw is meant."""
     model_config = ConfigDict(extra="forbid")
 
-    device: str = Field("cpu", description="torch device the model runs on (cpu; cuda:0 where available)")
+    runtime: Literal["onnxruntime", "torch"] = Field(
+        "onnxruntime", description="what runs the networks: onnxruntime (CPU; ~2x faster on these small nets, the "
+                                   "same points within 0.05 px) or torch (any device)")
+    device: str = Field("cpu", description="torch device the model runs on (cpu; cuda:0 where available with "
+                                           "runtime: torch)")
     threads: int | None = Field(1, ge=1, description="torch CPU threads (process-wide); the model is small, and "
                                                      "two threads on a busy 2-core machine are several times "
                                                      "slower than one; None = torch's default")
     refine_passes: int | None = Field(None, ge=0, le=4, description="whole-image keypoints: fine-crop passes "
                                                                     "after the coarse stage; None = the model's (2)")
+    tracked_passes: int = Field(1, ge=1, le=4, description="whole-image keypoints tracked in a window around the "
+                                                           "last frame's point: fine-crop passes from there (the "
+                                                           "coarse stage is skipped)")
     near: dict[str, tuple[float, float]] = Field(
         default_factory=dict, description="windowed keypoints only: per camera name, the approximate image "
                                           "position of this screw's head as [fraction of the width, fraction of "
@@ -262,7 +275,7 @@ class _ModelDetector:
 
 
 class LearnedKeypoint(_ModelDetector):
-    """Learned keypoint (coarse-to-fine heatmap CNN, torch): sub-pixel point with confidence; not found below the threshold."""
+    """Learned keypoint (coarse-to-fine heatmap CNN on onnxruntime or torch): sub-pixel point with confidence; not found below the threshold."""
 
     class Params(_ModelParams):
         weights: str = Field(DEFAULT_WEIGHTS, description="weight file: a path, or the name of a file shipped in "
@@ -278,17 +291,59 @@ class LearnedKeypoint(_ModelDetector):
     def __init__(self, params=None, context: RigContext | None = None):
         p = self.params = validate_params(type(self), params)
         role = (context.role if context is not None else None)
-        self._shared = _SharedModel.get(p.weights, p.device, p.threads)
+        self._shared = _SharedModel.get(p.weights, p.device, p.threads, p.runtime)
         model = self._shared.model
         self.keypoint = _resolve_keypoint(model, p.keypoint, role, p.weights)
         self._k = model.keypoints.index(self.keypoint)
         self._window = _Window(model, p.near, p.max_offset_frac, [self.keypoint], self.name)
 
     def detect_batch(self, frames: list[Frame]) -> list[Detection]:
-        """All frames (e.g. both cameras') through the model in one batch."""
+        """All frames (e.g. both cameras') through the model in one batch. A whole-image keypoint
+        reports as its support the box a fine crop centred on it covers, so a run tracks it: on
+        the crop of the next frame around that box (`Frame.crop`) the fine stage alone reads it,
+        from the crop's centre, in `tracked_passes` passes."""
         thr = self.params.confidence_threshold
-        return [r if isinstance(r, Detection) else _point_detection(self.name, self.keypoint, r[0], r[1], img, thr)
-                for r, img in zip(_keypoint_results(self, frames, [self._k]), (f.image for f in frames))]
+        out: list = [None] * len(frames)
+        full = [i for i, f in enumerate(frames) if self._window.active or f.full_size is None]
+        crops = [i for i in range(len(frames)) if i not in full]
+        if full:
+            for i, r in zip(full, _keypoint_results(self, [frames[i] for i in full], [self._k])):
+                out[i] = r
+        if crops:
+            for i, r in zip(crops, self._tracked([frames[i] for i in crops])):
+                out[i] = r
+        track = not self._window.active          # a screw's keypoints are found from `near`, never tracked
+        return [r if isinstance(r, Detection) else
+                _point_detection(self.name, self.keypoint, r[0], r[1], f, thr, self._support_px(f) if track else 0.0)
+                for r, f in zip(out, frames)]
+
+    def _support_px(self, f: Frame) -> float:
+        """Side of the fine crop in this frame's px (96 work px at the frame's scale)."""
+        from .model import CROP_SIZE
+        full_w = (f.full_size or (f.image.shape[1], f.image.shape[0]))[0]
+        return CROP_SIZE * full_w / self._shared.model.config.work_size[0]
+
+    def _tracked(self, frames: list[Frame]) -> list:
+        """Per crop frame: (points (1, 2), confidences (1,)) read by the fine stage from its centre."""
+        out: list = [None] * len(frames)
+        ok = []
+        for i, f in enumerate(frames):
+            bad = _image_problem(self.name, f)
+            if bad:
+                out[i] = Detection.not_found(bad)
+            else:
+                ok.append(i)
+        if ok:
+            model = self._shared.model
+            W, H = model.config.work_size
+            scales = np.array([[frames[i].full_size[0] / W, frames[i].full_size[1] / H] for i in ok])
+            centres = np.array([[(frames[i].image.shape[1] - 1) / 2, (frames[i].image.shape[0] - 1) / 2] for i in ok])
+            with self._shared.lock:
+                pts, conf = model.detect_at([frames[i].image for i in ok], centres, scales, self._k,
+                                            self.params.tracked_passes, self.params.views)
+            for j, i in enumerate(ok):
+                out[i] = (pts[j][None], conf[j][None])
+        return out
 
 
 def _keypoint_results(det, frames: list[Frame], k: list[int]) -> list:
@@ -314,19 +369,27 @@ def _keypoint_results(det, frames: list[Frame], k: list[int]) -> list:
     return out
 
 
-def _point_detection(name: str, keypoint: str, pts, conf, img, thr: float) -> Detection:
+def _point_detection(name: str, keypoint: str, pts, conf, frame: Frame, thr: float,
+                     support_px: float = 0.0) -> Detection:
+    """The detection of one keypoint; with `support_px`, its support is the square of that side
+    centred on it, clipped to the image."""
     c = float(conf[0])
     u, v = pts[0]
-    h, w = img.shape[:2]
+    h, w = frame.image.shape[:2]
     if c < thr:
         return Detection.not_found(f"{name}: {keypoint} confidence {c:.2f} < {thr:g}")
     if not (np.isfinite(u) and np.isfinite(v) and -0.5 <= u <= w - 0.5 and -0.5 <= v <= h - 0.5):
         return Detection.not_found(f"{name}: {keypoint} predicted outside the image ({u:.1f}, {v:.1f})")
-    return Detection(True, np.array([[u, v]], dtype=float), confidence=c)
+    support = None
+    if support_px > 0:
+        r = support_px / 2
+        support = (max(int(np.floor(u - r)), 0), max(int(np.floor(v - r)), 0),
+                   min(int(np.ceil(u + r)) + 1, w), min(int(np.ceil(v + r)) + 1, h))
+    return Detection(True, np.array([[u, v]], dtype=float), confidence=c, support=support)
 
 
 class LearnedAxis(_ModelDetector):
-    """Learned image axis (keypoint CNN, torch): [from, to] points of two learned keypoints, angle from -> to (default the screw shank -> head)."""
+    """Learned image axis (keypoint CNN on onnxruntime or torch): [from, to] points of two learned keypoints, angle from -> to (default the screw shank -> head)."""
 
     class Params(_ModelParams):
         weights: str = Field(SCREWCELL_WEIGHTS, description="weight file: a path, or the name of a file shipped in "
@@ -344,7 +407,7 @@ class LearnedAxis(_ModelDetector):
 
     def __init__(self, params=None, context: RigContext | None = None):
         p = self.params = validate_params(type(self), params)
-        self._shared = _SharedModel.get(p.weights, p.device, p.threads)
+        self._shared = _SharedModel.get(p.weights, p.device, p.threads, p.runtime)
         model = self._shared.model
         self.keypoints = [_resolve_keypoint(model, p.from_keypoint, None, p.weights, "from_keypoint"),
                           _resolve_keypoint(model, p.to_keypoint, None, p.weights, "to_keypoint")]

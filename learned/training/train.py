@@ -25,6 +25,7 @@ from .data import KeypointDataset
 from .evaluation import evaluate, print_evaluation
 from .loop import train
 from ..model import load_weights, save_weights
+from ..runtime import write_graphs
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -95,8 +96,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         evaluations[name] = ev
     card = model_card(saved, cfg, report, data_meta, evaluations, out, args.data)
     y, m = write_card(card, out)
-    print(f"wrote {out} ({out.stat().st_size / 1e3:.0f} kB), {y}, {m}; training "
-          f"{card['training']['total_seconds']:.0f} s")
+    graphs = write_graphs(str(out))          # what the detectors run by default (runtime: onnxruntime)
+    print(f"wrote {out} ({out.stat().st_size / 1e3:.0f} kB), {y}, {m}, {', '.join(g.name for g in graphs)}; "
+          f"training {card['training']['total_seconds']:.0f} s")
     return 0
 
 
