@@ -16,6 +16,13 @@ from typing import Any, Protocol, Sequence, runtime_checkable
 import numpy as np
 
 
+class RobotFault(RuntimeError):
+    """The robot or its controller stopped the motion or lost contact: a protective or emergency
+    stop, a controller error code, a dropped connection. Raised by a backend from any `Robot`
+    method with the controller's own words; the run stops the robot and fails the active leaf with
+    that reason (it never retries)."""
+
+
 @runtime_checkable
 class Robot(Protocol):
     """A robot steered in *tool coordinates* r (m values, e.g. encoder counts or mm/deg).

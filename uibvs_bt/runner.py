@@ -19,6 +19,7 @@ import numpy as np
 from py_trees.common import Status
 
 from . import __version__
+from .interfaces import RobotFault
 from .record import RunRecorder, new_run_dir
 from .record.frames import KeyFrames
 from .record.layout import KEYFRAMES_DIR
@@ -179,12 +180,19 @@ class TaskRun:
         self.failure_reason = ""        # the first failing leaf's reason, for the run's reason
 
     def stop_robot(self, why: str) -> None:
-        """Halt the tree (running leaves stop the robot) and stop the robot ourselves too."""
+        """Halt the tree (running leaves stop the robot) and stop the robot ourselves too. A robot
+        that cannot take the stop (its connection is gone) is recorded as such, not raised."""
         try:
             self.root.stop(Status.INVALID)
+        except RobotFault:
+            pass                            # the stop below says what the controller answered
         finally:
-            self.ctx.robot.stop()
-            self.recorder.event(self.rig.clock.now(), "robot", "STOP", f"stop issued: {why}")
+            try:
+                self.ctx.robot.stop()
+                self.recorder.event(self.rig.clock.now(), "robot", "STOP", f"stop issued: {why}")
+            except RobotFault as exc:
+                self.recorder.event(self.rig.clock.now(), "robot", "STOP",
+                                    f"stop could not be sent ({exc}): {why}")
 
     def snapshot(self, leaf_name: str) -> None:
         """Frames of every camera with every rig detector's result drawn (--save-frames)."""
@@ -238,6 +246,14 @@ class TaskRun:
             self.stop_robot(f"safety envelope: {exc}")
             self.record_events(self.rig.clock.now())
             return "failed", f"safety envelope: {exc}"
+        except RobotFault as exc:           # the controller stopped or lost the robot
+            tip = root.tip()
+            leaf = f"{tip.name}: " if tip is not None else ""
+            reason = f"{leaf}robot fault: {exc}"
+            self.recorder.event(self.rig.clock.now(), tip.name if tip is not None else "robot", "FAILURE", reason)
+            self.stop_robot(reason)
+            self.record_events(self.rig.clock.now())
+            return "failed", reason
         t = self.rig.clock.now()
         tel = ctx.telemetry
         tip = root.tip()
