@@ -69,6 +69,8 @@ import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
+from .runtime import normalise_np, soft_argmax_np
+
 FORMAT = "uibvs_learned.keypoints/1"
 WORK_SIZE = (320, 240)          # default (width, height) a model works at (ModelConfig.work_size)
 COARSE_DOWNSAMPLE = 2           # default coarse input = work image / 2 (ModelConfig.coarse_downsample)
@@ -361,7 +363,6 @@ class KeypointModel(nn.Module):
         if self.stages is None:
             cpts, cpres, _ = self.coarse_forward(small_u8)
             return cpts.cpu().numpy().astype(np.float64), torch.sigmoid(cpres).cpu().numpy().astype(np.float64)
-        from .runtime import normalise_np, soft_argmax_np
         logits, pres = self.stages.coarse(normalise_np(small_u8))
         pts = soft_argmax_np(logits, self.config.coarse.out_stride)
         return pts * f + 0.5 * (f - 1), _sigmoid(pres)
@@ -371,7 +372,6 @@ class KeypointModel(nn.Module):
         if self.stages is None:
             fpts, fpres, _ = self.fine_forward(crops_u8)
             return fpts.cpu().numpy().astype(np.float64), fpres.cpu().numpy()
-        from .runtime import normalise_np, soft_argmax_np
         logits, pres = self.stages.fine(normalise_np(crops_u8))
         return soft_argmax_np(logits, self.config.fine.out_stride), pres
 

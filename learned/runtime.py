@@ -5,7 +5,7 @@ them ~2× faster than torch on this CPU (`python benchmarks/learned_inference.py
 the same outputs (heatmap logits within ~1e-5, points within 0.05 px). So `onnxruntime` is the
 learned detectors' default and `torch` the option (and what training uses).
 
-ONNX graphs come from the torch weights: `python -m uibvs_learned.runtime WEIGHTS` writes
+ONNX graphs come from the torch weights: `python -m uibvs_learned.export WEIGHTS` writes
 `<weights>.<sha>.coarse.onnx` and `.fine.onnx` beside the weight file, named by the first 16 hex
 digits of the weight file's SHA-256, so a graph is only ever used with the weights it was exported
 from (a retrained file simply has no graph yet). Without a matching graph, `onnx_stages` exports
@@ -111,39 +111,5 @@ def onnx_stages(model, weights: Path, threads: int | None = 1) -> OnnxStages:
     if paths and all(p.is_file() for p in paths.values()):
         return OnnxStages({k: str(p) for k, p in paths.items()}, threads)
     print(f"uibvs_learned: no ONNX graphs for {weights} yet; exporting them now (write them once with "
-          f"`python -m uibvs_learned.runtime {weights}`)", file=sys.stderr)
+          f"`python -m uibvs_learned.export {weights}`)", file=sys.stderr)
     return OnnxStages(export_graphs(model), threads)
-
-
-def write_graphs(weights: str) -> list[Path]:
-    """Export the graphs of a weight file beside it (removing graphs of earlier versions of it)."""
-    from . import resolve_weights
-    from .model import load_weights
-
-    path = resolve_weights(weights)
-    model = load_weights(str(path), "cpu")
-    stem = path.with_suffix("")
-    for old in stem.parent.glob(f"{stem.name}.*.onnx"):
-        old.unlink()
-    out = []
-    for stage, blob in export_graphs(model).items():
-        p = graph_paths(path)[stage]
-        p.write_bytes(blob)
-        out.append(p)
-    return out
-
-
-def main(argv=None) -> int:
-    import argparse
-
-    ap = argparse.ArgumentParser(description="Export a keypoint model's nets to ONNX beside its weight file.")
-    ap.add_argument("weights", nargs="+", help="weight files or shipped names (e.g. dissector_keypoints)")
-    args = ap.parse_args(argv)
-    for w in args.weights:
-        for p in write_graphs(w):
-            print(p)
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

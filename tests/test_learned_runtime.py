@@ -25,7 +25,7 @@ def nominal():
 
 def test_every_shipped_weight_file_ships_the_graphs_exported_from_it():
     """Named by the weight file's digest: a retrained file without new graphs fails here (run
-    `python -m uibvs_learned.runtime NAME`), and no graph of an older version lingers."""
+    `python -m uibvs_learned.export NAME`), and no graph of an older version lingers."""
     for name in shipped_weights():
         paths = graph_paths(WEIGHTS_DIR / f"{name}.pt")
         assert all(p.is_file() for p in paths.values()), (name, paths)

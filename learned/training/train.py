@@ -25,7 +25,7 @@ from .data import KeypointDataset
 from .evaluation import evaluate, print_evaluation
 from .loop import train
 from ..model import load_weights, save_weights
-from ..runtime import write_graphs
+from ..export import write_graphs
 
 
 def main(argv: Sequence[str] | None = None) -> int:
