@@ -1,2 +1,2 @@
 """Built-in plugins, registered exactly like third-party ones: `detectors` (one module per thing found,
-over the shared image `geometry`); `robots/` and `cameras/` are for real backends (none yet)."""
+over the shared image `geometry`); `cameras/` holds the real cameras and the replays of recorded frames, `robots/` the real robot backends."""

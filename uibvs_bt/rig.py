@@ -260,10 +260,12 @@ def build_rig(spec: RigSpec, registry: Registry, seed: int | None = None) -> tup
     if spec.robot_axes is not None and tuple(robot.coordinate_names) != spec.robot_axes:
         raise InvalidFile([Diagnostic(spec.robot.mark, f"robot: plugin {spec.robot.plugin!r} declares axes "
                                       f"{list(spec.robot_axes)} but built {list(robot.coordinate_names)}")])
+    if ctx.clock is None:                     # a real robot: the loop runs on the wall clock, whose
+        ctx.clock = WallClock(1.0 / spec.frame_rate_hz)    # epoch live cameras stamp their frames from
     cameras = {role: make(b) for role, b in spec.cameras.items()}
     detectors = {role: make(b) for role, b in spec.detectors.items()}
     ctx.role = None
-    clock = ctx.clock or WallClock(1.0 / spec.frame_rate_hz)
+    clock = ctx.clock
     envelope = _resolve_envelope(spec, robot, registry, clock.period_s)
     return Rig(spec.name, robot, cameras, detectors, clock, ctx.ground_truth, envelope), ctx
 

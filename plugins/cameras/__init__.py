@@ -1,0 +1,1 @@
+"""Real camera backends (see README.md in this folder)."""

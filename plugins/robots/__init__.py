@@ -1,0 +1,1 @@
+"""Real robot backends (see README.md in this folder)."""
