@@ -343,9 +343,36 @@ def test_render_is_cached_per_frame(world):
     np.testing.assert_array_equal(a, b)
     a[:] = 0                                                           # callers get their own copy
     assert w.render("overhead").any()
-    w.advance(1 / 30)
+    w.advance(1 / 30)                      # a new frame of a scene at rest: exposed again, not rendered
+    w.render("overhead")
+    assert w.renders == n + 1
+    w.robot.command(w.robot.coordinates() + np.array([400.0, 0.0, 0.0]))
+    w.advance(1 / 30)                      # the tool moved: rendered
     w.render("overhead")
     assert w.renders == n + 2
+
+
+def test_a_scene_at_rest_is_exposed_again_with_new_noise_as_a_new_render_would_be():
+    """Reusing the pybullet render of a scene that has not moved gives, frame for frame, the image
+    a new render would give (fresh sensor noise each frame), at a fraction of the cost."""
+    images = {}
+    for reuse in (True, False):
+        w = dissector_world(image_size=SIZE, noise_std=2.0, blur_sigma=0.5, seed=11)
+        try:
+            out = []
+            for _ in range(3):
+                if not reuse:
+                    w._ideal.clear()               # forget the last render: render every frame anew
+                out.append(w.render("side"))
+                w.advance(1 / 30)
+            images[reuse] = (out, w.renders)
+        finally:
+            w.close()
+    (kept, n_kept), (fresh, n_fresh) = images[True], images[False]
+    assert n_kept == 1 and n_fresh == 3
+    for a, b in zip(kept, fresh):
+        np.testing.assert_array_equal(a, b)
+    assert not np.array_equal(kept[0], kept[1])          # a new noise draw every frame
 
 
 # -- scene files and plugins ----------------------------------------------------------------------------

@@ -247,8 +247,8 @@ class RenderedDissectorWorld(RenderedWorld, StageWorld):
         return gt
 
     # -- images ----------------------------------------------------------------------------------
-    def frame_state(self) -> tuple:
-        return (self.frame_index, self.robot.tip_world().tobytes())
+    def scene_state(self) -> tuple:
+        return (self.robot.tip_world().tobytes(),)
 
     def pose_scene(self) -> None:
         """The forceps body (and its planar shadow) at the stage's tip."""

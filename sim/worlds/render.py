@@ -735,10 +735,17 @@ class RenderCamera:
 
     def render(self, scene: RenderScene, light_anchor_w=None) -> np.ndarray:
         """The camera's image: RGB uint8 of shape (height, width, 3)."""
-        c, S = self.camera, self.supersample
-        (Wr, Hr), fx, fy, cx, cy, maps = self._render_layout()
+        c = self.camera
+        (Wr, Hr), fx, fy, cx, cy, _ = self._render_layout()
         ideal = scene.render_ideal(fx, fy, cx, cy, Wr, Hr, c.R_cw, c.t_cw, light_anchor_w)
         self.last_render = ideal
+        return self.expose(ideal)
+
+    def expose(self, ideal: IdealRender) -> np.ndarray:
+        """One exposure of an ideal render: lens distortion, down-sampling, blur, sensor noise (a
+        new noise draw each call)."""
+        c, S = self.camera, self.supersample
+        maps = self._render_layout()[-1]
         img = ideal.rgb
         if maps is None and S == 1 and self.blur_sigma == 0 and self.noise_std == 0:
             return img.copy()

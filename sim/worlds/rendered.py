@@ -74,8 +74,8 @@ class RenderedWorld:
     `cameras` are the ground-truth `PinholeCamera`s (no pixel noise: noise is in the images);
     `render_cameras` render through them, so perturbing a camera moves image and ground truth.
     A subclass opens its scene with `open_scene`, adds its bodies, calls `open_render_cameras`,
-    and says what one exposure depends on (`frame_state`) and how to pose the bodies for it
-    (`pose_scene`).
+    and says what the rendered scene depends on besides the cameras (`scene_state`) and how to pose
+    the bodies for it (`pose_scene`).
     """
 
     def open_scene(self, light, render: RenderSpec, shadows: bool, light_reach: float, distance_mm: float,
@@ -100,11 +100,12 @@ class RenderedWorld:
         self.render_cameras = {name: RenderCamera(cam, blur_sigma, noise_std, seed=child, supersample=supersample)
                                for (name, cam), child in zip(self.cameras.items(), root.spawn(len(self.cameras)))}
         self._cache: dict[str, tuple[tuple, np.ndarray]] = {}
-        self.renders = 0          # pybullet renders so far (the cache saves the others)
+        self._ideal: dict[str, tuple[tuple, object]] = {}    # camera → (scene key, its last pybullet render)
+        self.renders = 0          # pybullet renders so far (the caches save the others)
 
     # -- what a subclass says -----------------------------------------------------------------------
-    def frame_state(self) -> tuple:
-        """Everything besides the camera pose an exposure depends on (the render cache's key)."""
+    def scene_state(self) -> tuple:
+        """Everything besides the camera pose the rendered scene depends on (the render caches' key)."""
         raise NotImplementedError
 
     def pose_scene(self) -> None:
@@ -125,19 +126,29 @@ class RenderedWorld:
         """RGB uint8 (H, W, 3) of one camera at the current state (one exposure per frame).
 
         A second call in the same frame with the world state and the camera unchanged returns the
-        same exposure without rendering again.
+        same exposure without rendering again. A new frame of a scene that has not moved since the
+        camera's last render (the robot at rest: a detect leaf's frames, a probe's settle) reuses
+        that pybullet render and only exposes it again (blur, sensor noise): pybullet renders the
+        same state to the same pixels, so the image is the one a new render would give.
         """
         rc = self.render_cameras.get(camera_name)
         if rc is None:
             self.camera(camera_name)  # ValueError listing the cameras
         cam = rc.camera
-        key = self.frame_state() + (cam.R_cw.tobytes(), cam.t_cw.tobytes())
+        scene_key = self.scene_state() + (cam.R_cw.tobytes(), cam.t_cw.tobytes(),
+                                          (cam.width, cam.height, cam.fx, cam.fy, cam.cx, cam.cy, cam.k1, cam.k2))
+        key = (self.frame_index,) + scene_key
         hit = self._cache.get(camera_name)
         if hit is not None and hit[0] == key:
             return hit[1].copy()
-        self.pose_scene()
-        img = rc.render(self.scene, light_anchor_w=self.robot.tip_world())
-        self.renders += 1
+        last = self._ideal.get(camera_name)
+        if last is not None and last[0] == scene_key:
+            img = rc.expose(last[1])
+        else:
+            self.pose_scene()
+            img = rc.render(self.scene, light_anchor_w=self.robot.tip_world())
+            self.renders += 1
+            self._ideal[camera_name] = (scene_key, rc.last_render)
         self._cache[camera_name] = (key, img)
         return img.copy()
 

@@ -139,9 +139,9 @@ class RenderedScrewcellWorld(RenderedWorld, ScrewDrivingWorld):
         return gt
 
     # -- images --------------------------------------------------------------------------------------
-    def frame_state(self) -> tuple:
+    def scene_state(self) -> tuple:
         depths = tuple(s.depth_mm for s in self.screw_states.values())
-        return (self.frame_index, self.arm.joint_positions().tobytes(), self._bit_angle, depths)
+        return (self.arm.joint_positions().tobytes(), self._bit_angle, depths)
 
     def pose_scene(self) -> None:
         """The arm's joints (and the bit) and each screw's head and shank at the world state."""
