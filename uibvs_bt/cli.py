@@ -1,4 +1,4 @@
-"""`uibvs` command line: run, validate, show, plugins, schema, report, study.
+"""`uibvs` command line: run, replay, validate, show, plugins, schema, report, study.
 
 Exit codes: 0 success, 1 task failed, 2 invalid input, 130 interrupted (robot stopped, records kept).
 """
@@ -77,16 +77,47 @@ def cmd_run(args) -> int:
     try:
         result = run_task(task, rig, reg, out=args.out, seed=args.seed,
                           progress=None if args.quiet else sys.stderr, max_ticks=args.max_ticks,
-                          command_line=["uibvs"] + args.argv, save_frames=args.save_frames)
+                          command_line=["uibvs"] + args.argv, save_frames=args.save_frames,
+                          record=args.record)
     except InvalidFile as exc:
         _print_diags(exc.diagnostics)
         return EXIT_INVALID
+    return _finished(result)
+
+
+def _finished(result) -> int:
+    """Summary and run folder of a finished run (or replay); its exit code."""
     from .record import summarize
     print(summarize(result.run_dir))
     print(f"run folder: {result.run_dir}")
     if result.status != "succeeded":
         print(f"{result.status}: {result.reason}", file=sys.stderr)
     return result.exit_code
+
+
+def cmd_replay(args) -> int:
+    from .record.recording import NoRecording
+    from .replay import replay_run
+    reg = default_registry()
+    _registry_problems(reg)
+    run_dir = Path(args.run_dir)
+    try:
+        if not (run_dir / "task.yaml").is_file():
+            raise InvalidFile([Diagnostic(None, f"{run_dir}: not a run folder (no task.yaml)",
+                                          hint="name a folder that `uibvs run TASK --record` wrote")])
+        if Path(args.out).exists() and not Path(args.out).is_dir():
+            raise InvalidFile([Diagnostic(None, f"--out {args.out}: exists and is not a folder")])
+        rig = load_rig(Path(args.rig), reg) if args.rig else None
+        result = replay_run(run_dir, reg, rig, out=args.out, max_ticks=args.max_ticks,
+                            progress=None if args.quiet else sys.stderr, command_line=["uibvs"] + args.argv)
+    except NoRecording as exc:
+        _print_diags([Diagnostic(None, str(exc), hint="only a run made with `uibvs run TASK --record` "
+                                                      "can be replayed")])
+        return EXIT_INVALID
+    except InvalidFile as exc:
+        _print_diags(exc.diagnostics)
+        return EXIT_INVALID
+    return _finished(result)
 
 
 def cmd_validate(args) -> int:
@@ -291,8 +322,23 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quiet", action="store_true", help="no live progress line")
     p.add_argument("--save-frames", action="store_true",
                    help="write camera frames with detections drawn to RUN/frames/ when leaves finish")
+    p.add_argument("--record", action="store_true",
+                   help="record every frame grabbed (lossless) and the robot's state per tick in "
+                        "RUN/recording/, for uibvs replay")
     include_opt(p)
     p.set_defaults(fn=cmd_run)
+
+    p = sub.add_parser("replay", help="run a recorded run's task again on its recorded frames and robot states",
+                       description="uibvs replay RUN re-runs RUN/task.yaml on RUN/recording/ (uibvs run "
+                                   "--record) with the detectors of RIG (default: RUN/rig.yaml) into a new "
+                                   "run folder; the robot follows the recording and moves nothing")
+    p.add_argument("run_dir", metavar="RUN", help="a run folder with a recording/")
+    p.add_argument("--rig", help="rig file whose detectors to use (default: RUN/rig.yaml)")
+    p.add_argument("--out", default="runs", help="folder for the replay's run folder (default: ./runs)")
+    p.add_argument("--max-ticks", type=_whole_number(1), default=None,
+                   help="stop after N ticks (default: every recorded tick)")
+    p.add_argument("--quiet", action="store_true", help="no live progress line")
+    p.set_defaults(fn=cmd_replay)
 
     p = sub.add_parser("validate", help="check task files (and their rig's roles) without moving")
     p.add_argument("tasks", nargs="+")

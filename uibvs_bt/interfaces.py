@@ -89,6 +89,12 @@ class RobotWrapper:
     def speed_limits(self) -> np.ndarray:
         return self.robot.speed_limits()
 
+    def close(self) -> None:
+        """Close the wrapped robot's connection, if it has one (the run does at its end)."""
+        close = getattr(self.robot, "close", None)
+        if callable(close):
+            close()
+
 
 @runtime_checkable
 class IncrementalRobot(Protocol):

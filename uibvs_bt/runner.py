@@ -2,7 +2,9 @@
 
 The loop never blocks inside a leaf; it paces itself on the rig's clock (a simulated clock
 advances the simulated world instead of sleeping). Ctrl-C (SIGINT) halts the tree — every
-running leaf stops the robot — and the run folder is still written.
+running leaf stops the robot — and the run folder is still written. With `record` (--record) a run
+also keeps every frame it grabbed and the robot's state each tick, which `uibvs_bt.replay` runs
+the task on again.
 """
 from __future__ import annotations
 
@@ -22,7 +24,8 @@ from . import __version__
 from .interfaces import RobotFault
 from .record import RunRecorder, new_run_dir
 from .record.frames import KeyFrames
-from .record.layout import KEYFRAMES_DIR
+from .record.layout import KEYFRAMES_DIR, RECORDING_DIR
+from .record.recording import RecordingWriter, robot_state
 from .registry import Registry
 from .rig import RigSpec, build_rig
 from .safety import EnvelopeRefusal
@@ -144,16 +147,17 @@ class TaskRun:
 
     A class rather than one long function so that each part of a tick (stop the robot, record
     status changes, save frames) is a method with a name, sharing the run's state as attributes
-    instead of closures. `run_task` is the public entry; build one with it."""
+    instead of closures. `run_task` is the public entry; build one with it. A replay
+    (`uibvs_bt.replay.ReplayRun`) is a subclass that builds its rig from a recording."""
 
     def __init__(self, task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | str | None,
                  seed: int | None, progress: TextIO | None, max_ticks: int | None,
                  command_line: list[str] | None, run_dir: Path | None, on_tick, save_frames: bool,
-                 on_rig=None, plots: bool = True):
+                 on_rig=None, plots: bool = True, record: bool = False):
         self.plots = plots
         seed_source = "given" if seed is not None else "drawn"
         self.seed = int(seed) if seed is not None else draw_seed()
-        self.rig, _ = build_rig(rig_spec, registry, self.seed)
+        self.rig = self.build_rig(rig_spec, registry)
         if on_rig is not None:
             on_rig(self.rig)             # e.g. a study wrapping cameras, detectors or the robot
         self.robot = robot = self.rig.robot
@@ -163,7 +167,8 @@ class TaskRun:
                                    {"seed": self.seed, "seed_source": seed_source,
                                     "command_line": command_line or sys.argv,
                                     "uibvs_bt": __version__, "task_file": str(task.file),
-                                    "rig_file": str(rig_spec.file) if rig_spec.file else None})
+                                    "rig_file": str(rig_spec.file) if rig_spec.file else None,
+                                    **self.extra_meta()})
         truth = self.rig.ground_truth()
         if truth:
             self.recorder.set_ground_truth(truth)
@@ -178,6 +183,27 @@ class TaskRun:
         self._latest_view: dict[int, tuple] = {}     # key-frame leaf → its latest (tick, t, frames, detections)
         self.tick = 0
         self.failure_reason = ""        # the first failing leaf's reason, for the run's reason
+        # --record: every frame grabbed and the robot's state each tick, for `uibvs replay`
+        self.recording = (RecordingWriter(self.run_dir / RECORDING_DIR, robot, tuple(self.rig.cameras),
+                                          self.rig.clock.period_s,
+                                          rig_spec.envelope.model_dump(mode="json", exclude_defaults=True))
+                          if record else None)
+
+    def build_rig(self, rig_spec: RigSpec, registry: Registry):
+        """The rig to run on, from the rig file (a replay overrides this to build it from a recording)."""
+        return build_rig(rig_spec, registry, self.seed)[0]
+
+    def extra_meta(self) -> dict:
+        """More for meta.yaml (a replay: which run it replays)."""
+        return {}
+
+    def extra_summary(self) -> dict:
+        """More for result.yaml's summary (a replay: the commands its robot took and did not send)."""
+        return {}
+
+    def budget_reason(self) -> str:
+        """Why the run stopped when --max-ticks ran out."""
+        return f"tick budget of {self.max_ticks} ticks used up"
 
     def stop_robot(self, why: str) -> None:
         """Halt the tree (running leaves stop the robot) and stop the robot ourselves too. A robot
@@ -236,12 +262,40 @@ class TaskRun:
                     self.snapshot(n.name)
 
     def step(self) -> tuple[str, str] | None:
-        """Tick the tree once and record it; (status, reason) when the run is over, else None."""
+        """Tick the tree once, record it and wait for the next frame period; (status, reason)
+        when the run is over, else None. With --record, the robot's state before and after the
+        tick (before the clock moves on) and the tick's frames are recorded whatever the tick
+        ended in (also an exception), so a cut-short run keeps them."""
         self.tick += 1
-        tick, root, ctx = self.tick, self.root, self.ctx
-        ctx.begin_tick(tick)
+        start = self.recorded_state() if self.recording is not None else None
+        time_s = self.rig.clock.now()
         try:
+            ended = self._step(self.tick)
+        finally:
+            if start is not None:
+                self.recording.tick(self.tick, time_s, start, self.recorded_state(), self.ctx.tick_frames())
+        if ended is None:
+            self.rig.clock.wait_next()
+        return ended
+
+    def recorded_state(self):
+        """The robot's state for the recording, or None when the robot cannot answer: then the
+        tick goes unrecorded (at its start) or ends without an end state, and the tree meets the
+        fault as it would without --record — recording never changes how a run ends."""
+        try:
+            return robot_state(self.robot)
+        except Exception:
+            return None
+
+    def _step(self, tick: int) -> tuple[str, str] | None:
+        """One tree tick and its records; (status, reason) when the run is over, else None. A
+        robot fault wherever the robot was asked (the guard at the tick's start, a leaf, the
+        tick's record) fails the leaf that was running."""
+        root, ctx = self.root, self.ctx
+        try:
+            ctx.begin_tick(tick)
             root.tick_once()
+            r = self.robot.coordinates()
         except EnvelopeRefusal as exc:      # a leaf that does not handle a refusal itself
             self.stop_robot(f"safety envelope: {exc}")
             self.record_events(self.rig.clock.now())
@@ -259,7 +313,7 @@ class TaskRun:
         tip = root.tip()
         leaf = tip.name if tip is not None else ""
         tel.leaf = leaf
-        self.recorder.tick(t, tick, leaf, self.robot.coordinates(), _vec(tel.target), _vec(tel.features),
+        self.recorder.tick(t, tick, leaf, r, _vec(tel.target), _vec(tel.features),
                            _vec(tel.goal), tel.error_px, tel.condition, tel.error_deg)
         self.recorder.detections(t, tick, _detections_data(ctx.tick_detections()))
         self.record_events(t)
@@ -271,10 +325,9 @@ class TaskRun:
         if root.status == Status.FAILURE:
             return "failed", self.failure_reason or root.feedback_message or "the tree failed"
         if self.max_ticks is not None and tick >= self.max_ticks:
-            self.stop_robot(f"tick budget of {self.max_ticks} used up")
+            self.stop_robot(self.budget_reason())
             self.record_events(self.rig.clock.now())
-            return "failed", f"tick budget of {self.max_ticks} ticks used up"
-        self.rig.clock.wait_next()
+            return "failed", self.budget_reason()
         return None
 
     def timing(self) -> dict:
@@ -295,14 +348,15 @@ class TaskRun:
             out["windows"] = windows
         return out
 
-    def close_cameras(self) -> None:
-        """Stop live cameras' grabber threads (simulated cameras have nothing to close)."""
-        for cam in self.rig.cameras.values():
-            close = getattr(cam, "close", None)
+    def close_devices(self) -> None:
+        """Stop live cameras' grabber threads and close robot connections (simulated devices
+        have nothing to close); a device that fails to close never costs the run its records."""
+        for dev in [*self.rig.cameras.values(), self.rig.robot]:
+            close = getattr(dev, "close", None)
             if callable(close):
                 try:
                     close()
-                except Exception:           # closing must never cost the run its records
+                except Exception:
                     pass
 
     def _loop(self) -> tuple[str, str]:
@@ -333,7 +387,11 @@ class TaskRun:
             self.key_frames.close()
             summary = {"ticks": self.tick, "sim_time_s": float(self.rig.clock.now())}
             summary.update(self.timing())
-            self.close_cameras()
+            summary.update(self.extra_summary())
+            self.close_devices()
+            if self.recording is not None:
+                self.recording.close()
+                summary["recording"] = self.recording.summary()
             self.recorder.finish(status, reason, summary, plots=self.plots)
         stored = {k: {"values": v.values, "units": v.units} for k, v in self.ctx.stored.items()}
         return RunResult(status, reason, self.run_dir, self.tick, float(self.rig.clock.now()), stored,
@@ -344,7 +402,7 @@ def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | 
              seed: int | None = None, progress: TextIO | None = sys.stderr,
              max_ticks: int | None = None, command_line: list[str] | None = None,
              run_dir: Path | None = None, on_tick=None, save_frames: bool = False,
-             on_rig=None, plots: bool = True) -> RunResult:
+             on_rig=None, plots: bool = True, record: bool = False) -> RunResult:
     """Run a validated task on a rig and write the run folder (under `out`, default ./runs).
 
     With no `seed` one is drawn (`draw_seed`); either way it is recorded in meta.yaml and
@@ -354,6 +412,8 @@ def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | 
     `on_rig(rig)` is called once the rig is built, before the tree: a study or a test may wrap
     the rig's cameras, detectors or robot there (fault injection, monitoring); the safety
     envelope then wraps whatever robot it left. `plots=False` skips the plots (`uibvs report
-    --plots` makes them later), for studies that run many short runs."""
+    --plots` makes them later), for studies that run many short runs. `record` writes every frame
+    grabbed and the robot's state per tick to RUN/recording/, for `uibvs replay`
+    (`uibvs_bt.record.recording`)."""
     return TaskRun(task, rig_spec, registry, out, seed, progress, max_ticks, command_line, run_dir,
-                   on_tick, save_frames, on_rig, plots).run()
+                   on_tick, save_frames, on_rig, plots, record).run()

@@ -37,12 +37,13 @@ HEADER = ["index", "time_s"]
 
 
 def read_timestamps(path: Path) -> np.ndarray:
-    """The `time_s` column of a sidecar timestamps file, checked (see the module docstring)."""
+    """The `time_s` column of a sidecar timestamps file, checked (see the module docstring); further
+    columns (a run's recording adds `tick`) are ignored."""
     times = []
     with open(path, newline="") as f:
         rows = csv.reader(f)
         header = [c.strip() for c in next(rows, [])]
-        if header != HEADER:
+        if header[:2] != HEADER:
             raise ValueError(f"{path}:1: expected the header 'index,time_s', found {','.join(header)!r}")
         for line, row in enumerate(rows, start=2):
             if not row:

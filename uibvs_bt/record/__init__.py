@@ -1,7 +1,8 @@
 """Run records: the folder each behavior-tree run leaves behind (layout in layout.py).
 
 writer.py writes it, reader.py reads it back, report.py and plots.py turn it into text and
-figures, html.py into one self-contained page, frames.py draws detections on camera frames.
+figures, html.py into one self-contained page, frames.py draws detections on camera frames;
+recording.py writes and reads `recording/` (--record: the frames and robot states a replay uses).
 `make_plots` and `write_html` are loaded on first use so importing the recorder does not pay for
 matplotlib.
 """

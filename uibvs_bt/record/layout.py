@@ -15,11 +15,12 @@ Layout of a run folder::
     plots/*.png                    made by RunRecorder.finish()
     report.html                    one self-contained page of all of it (html.py)
     frames/*.png                   with --save-frames only (frames.py)
+    recording/                     with --record only: every frame grabbed, the robot per tick (recording.py)
 """
 from __future__ import annotations
 
 __all__ = ["RESULT_FILE", "TICKS_FILE", "EVENTS_FILE", "GROUND_TRUTH_FILE", "DETECTIONS_FILE",
-           "KEYFRAMES_DIR", "HTML_FILE", "FINAL_STATUSES", "TEXT_COLUMNS", "column_name"]
+           "KEYFRAMES_DIR", "HTML_FILE", "RECORDING_DIR", "FINAL_STATUSES", "TEXT_COLUMNS", "column_name"]
 
 RESULT_FILE = "result.yaml"
 TICKS_FILE = "ticks.csv"
@@ -28,6 +29,7 @@ GROUND_TRUTH_FILE = "ground_truth.yaml"
 DETECTIONS_FILE = "detections.jsonl"
 KEYFRAMES_DIR = "keyframes"
 HTML_FILE = "report.html"
+RECORDING_DIR = "recording"
 FINAL_STATUSES = ("succeeded", "failed", "interrupted", "error")
 
 # Columns that are text in ticks.csv; every other column is numeric.

@@ -31,6 +31,8 @@ def reproduce_command(meta: dict) -> str | None:
     argv, seed = list(meta.get("command_line") or []), meta.get("seed")
     if not argv or argv[0] != "uibvs" or seed is None:
         return None
+    if argv[1:2] == ["replay"]:              # a replay takes its seed from the recorded run
+        return shlex.join(argv)
     kept, skip = [], False
     for arg in argv:
         if skip:

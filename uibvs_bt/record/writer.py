@@ -201,10 +201,11 @@ class RunRecorder:
         meta["versions"] = versions
         for name, data in (("task.yaml", task), ("rig.yaml", rig), ("meta.yaml", meta)):
             _atomic_write_text(self._dir / name, _dump_yaml(data))
-        if meta.get("seed") is not None:
-            with self._lock:
-                self._result["seed"] = meta["seed"]
-                self._write_result_locked()
+        with self._lock:            # result.yaml alone says how to repeat the run, or what it replays
+            for key in ("seed", "replay_of"):
+                if meta.get(key) is not None:
+                    self._result[key] = meta[key]
+            self._write_result_locked()
 
     # ------------------------------------------------------------------ per tick
     def tick(self, time_s: float, tick: int, leaf: str, r: Sequence[float],
