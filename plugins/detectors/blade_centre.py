@@ -11,12 +11,12 @@ from pydantic import Field, model_validator
 from uibvs_bt.interfaces import Detection, Frame
 
 from ..geometry.contours import outer_contour, quad_corners, weighted_centroid
-from ..geometry.coverage import interior_colour, other_chroma
-from ..geometry.edges import side_line, strip_width
-from ..geometry.lines import hline, hmeet
-from ..geometry.masks import cut_patch, dilate, frame_rgb, hsv_mask, Patch
+from ..geometry.coverage import image_noise, interior_colour, median_colour, other_chroma
+from ..geometry.edges import side_lines, strip_width
+from ..geometry.lines import hcross, hline, hmeet
+from ..geometry.masks import components, dilate, frame_rgb, hsv_image, hsv_mask, morphology, Patch, too_small_reason
 from .color_patch import ColorPatchCentroid
-from .common import BLADE_HSV, check_hsv_pair, FORCEPS_HSV, HSV, PatchParams, segment
+from .common import BLADE_HSV, check_hsv_pair, FORCEPS_HSV, HSV, PatchParams
 
 
 class BladeCentre(ColorPatchCentroid):
@@ -52,25 +52,61 @@ class BladeCentre(ColorPatchCentroid):
         rgb = frame_rgb(frame, self.name)
         if isinstance(rgb, str):
             return Detection.not_found(rgb)
-        seg = segment(rgb, p, "blade-colour")
-        if isinstance(seg, str):
-            return Detection.not_found(f"{self.name}: {seg}")
-        hsv, mask, labels, stats = seg
-        occ = dilate(hsv_mask(hsv, p.occluder_hsv_low, p.occluder_hsv_high), 1.0)
-        big = (labels == stats[0, 0]).astype(np.uint8)
-        # pieces of the plate split by the occluder: joined through it, or close to the largest
-        _, joined = cv2.connectedComponents(((mask > 0) | (occ > 0)).astype(np.uint8), connectivity=8)
-        near = (dilate(big, p.merge_gap_px) > 0) | (joined == joined[big > 0][0])
-        keep = [int(r[0]) for r in stats if r[5] >= p.min_area_px and np.any(near & (labels == r[0]))]
-        merged = np.isin(labels, keep).astype(np.int32)
-        ys, xs = np.nonzero(merged)
-        row = np.array([1, xs.min(), ys.min(), xs.max() - xs.min() + 1, ys.max() - ys.min() + 1, len(xs)])
-        patch = cut_patch(rgb, merged, row, margin=6)
-        blocked = occ[patch.y0:patch.y0 + patch.mask.shape[0], patch.x0:patch.x0 + patch.mask.shape[1]] > 0
+        found = self._plate(rgb)
+        if isinstance(found, str):
+            return Detection.not_found(f"{self.name}: {found}")
+        patch, blocked = found
         c = plate_top_middle(patch, p.shaded, blocked)
         if isinstance(c, str):
             return Detection.not_found(f"{self.name}: {c}")
         return Detection(True, (c + patch.offset)[None, :])
+
+    def _plate(self, rgb: np.ndarray) -> tuple[Patch, np.ndarray] | str:
+        """The plate's patch (margin 6 px) and the occluder's pixels (grown by 1 px) on it, or why
+        not. The plate's pieces split by the occluder are joined: those connected to the largest
+        through the occluder, or close to it. The frame is labelled only within the mask's
+        bounding box and the occluder only around the patch (the same patches as over the whole
+        frame, whose labelling costs ~2 ms at 640x480); over the whole frame only when there
+        are pieces to join."""
+        p = self.params
+        hsv = hsv_image(rgb)
+        mask = morphology(hsv_mask(hsv, p.hsv_low, p.hsv_high), p.open_px, p.close_px)
+        H, W = mask.shape
+        bx, by, bw, bh = cv2.boundingRect(mask)
+        rx, ry = bx - bx % 2, by - by % 2           # even, as the labelling's 2×2 blocks: the same order
+        if bw == 0:
+            stats = np.zeros((0, 6), np.int64)
+        else:
+            labels, stats = components(np.ascontiguousarray(mask[ry:by + bh, rx:bx + bw]))
+        reason = too_small_reason(f"blade-colour (HSV {tuple(p.hsv_low)}–{tuple(p.hsv_high)})", stats, p.min_area_px)
+        if reason:
+            return reason
+        big = labels == stats[0, 0]
+        pieces = stats[stats[:, 5] >= p.min_area_px]
+        occ = None
+        if len(pieces) == 1:
+            merged = big
+        else:
+            occ = dilate(hsv_mask(hsv, p.occluder_hsv_low, p.occluder_hsv_high), 1.0)
+            _, joined = cv2.connectedComponents(((mask > 0) | (occ > 0)).astype(np.uint8), connectivity=8)
+            joined = joined[ry:by + bh, rx:bx + bw]
+            near = (dilate(big.astype(np.uint8), p.merge_gap_px) > 0) | (joined == joined[big][0])
+            merged = np.isin(labels, [int(r[0]) for r in pieces if np.any(near & (labels == r[0]))])
+        merged = merged.astype(np.uint8)
+        mx, my, mw, mh = cv2.boundingRect(merged)
+        x0, y0 = max(0, rx + mx - 6), max(0, ry + my - 6)
+        x1, y1 = min(W, rx + mx + mw + 6), min(H, ry + my + mh + 6)
+        crop = np.zeros((y1 - y0, x1 - x0), np.uint8)
+        ix0, iy0 = max(x0, rx), max(y0, ry)
+        ix1, iy1 = min(x1, rx + merged.shape[1]), min(y1, ry + merged.shape[0])
+        crop[iy0 - y0:iy1 - y0, ix0 - x0:ix1 - x0] = merged[iy0 - ry:iy1 - ry, ix0 - rx:ix1 - rx]
+        patch = Patch(crop, rgb[y0:y1, x0:x1].astype(np.float32), x0, y0, cv2.countNonZero(merged), (H, W))
+        if occ is None:                          # 1 px more around the crop for the growing
+            ex0, ey0, ex1, ey1 = max(0, x0 - 1), max(0, y0 - 1), min(W, x1 + 1), min(H, y1 + 1)
+            occ = dilate(hsv_mask(np.ascontiguousarray(hsv[ey0:ey1, ex0:ex1]), p.occluder_hsv_low,
+                                  p.occluder_hsv_high), 1.0)
+            x0, y0, x1, y1 = x0 - ex0, y0 - ey0, x1 - ex0, y1 - ey0
+        return patch, occ[y0:y1, x0:x1] > 0
 
     def _centre(self, patch: Patch):
         if self.params.method == "moments":
@@ -97,19 +133,21 @@ def plate_top_middle(patch: Patch, shaded: bool = True, blocked: np.ndarray | No
     quad, stray = found
     centroid = weighted_centroid(patch.mask)
     c_in = interior_colour(patch)
+    noise = image_noise(patch.rgb)          # the same for every side
+    if blocked is not None and not blocked.any():
+        blocked = None                      # nothing in front of the plate: no test per sample
     # a profile still on the plate at its outer end is told by its colour (when the background's
     # chromaticity differs from the plate's)
-    outside = patch.rgb[patch.mask == 0]
-    chroma = bool(shaded and len(outside) and other_chroma(np.median(outside, axis=0), c_in))
-    lines = []
-    for i in range(4):
-        # the profiles reach as far off the rough side as the silhouette strays from it
-        ln = side_line(patch, quad[i], quad[(i + 1) % 4], centroid, c_in, shaded, blocked,
-                        R=max(3.0, float(np.ceil(2.0 * stray[i] + 3.0)) / 2.0), outside_chroma=chroma)
+    outside = patch.mask == 0
+    chroma = bool(shaded and outside.any() and other_chroma(median_colour(patch.rgb, outside), c_in))
+    # the profiles reach as far off the rough side as the silhouette strays from it
+    lines = side_lines(patch, [(quad[i], quad[(i + 1) % 4]) for i in range(4)], centroid, c_in, shaded, blocked,
+                       R=[max(3.0, float(np.ceil(2.0 * stray[i] + 3.0)) / 2.0) for i in range(4)],
+                       outside_chroma=chroma, noise=noise)
+    for i, ln in enumerate(lines):
         if ln is None:
             return (f"side {i + 1} of the plate's outline has too few clean edge points (hidden by another "
                     "object, cut by the image border or low contrast)")
-        lines.append(ln)
     # second pass between the fitted lines' corners: the hull's corners cut the silhouette's short
     # sides (the top and end faces seen obliquely, a few px wide and wider the finer the image), so a
     # rough side can run several px off its edge at one end, beyond the profiles' window
@@ -118,8 +156,8 @@ def plate_top_middle(patch: Patch, shaded: bool = True, blocked: np.ndarray | No
         refined = np.array(refined)
         if np.all(np.linalg.norm(refined - quad, axis=1) < 0.25 * min(
                 np.linalg.norm(quad - np.roll(quad, 1, axis=0), axis=1))):
-            second = [side_line(patch, refined[i], refined[(i + 1) % 4], centroid, c_in, shaded, blocked,
-                                 outside_chroma=chroma) for i in range(4)]
+            second = side_lines(patch, [(refined[i], refined[(i + 1) % 4]) for i in range(4)], centroid, c_in,
+                                shaded, blocked, outside_chroma=chroma, noise=noise)
             if all(ln is not None for ln in second):
                 quad, lines = refined, second
     lens = [float(np.linalg.norm(quad[(i + 1) % 4] - quad[i])) for i in range(4)]
@@ -140,7 +178,7 @@ def plate_top_middle(patch: Patch, shaded: bool = True, blocked: np.ndarray | No
     if L < 6:
         return f"the plate's top edge is only {L:.1f} px long"
     u = (E[1] - E[0]) / L
-    V = np.cross(hline(n, c), hline(lines[bot_k][0], lines[bot_k][1]))
+    V = hcross(hline(n, c), hline(lines[bot_k][0], lines[bot_k][1]))
     if abs(V[2]) > 1e-12:
         v = float((V[:2] / V[2] - E[0]) @ u)
         if abs(v) < 1e6 and abs(2 * v - L) > 1e-6:

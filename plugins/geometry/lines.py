@@ -44,8 +44,14 @@ def hline(n, c) -> np.ndarray:
     return np.array([n[0], n[1], -c], dtype=float)
 
 
+def hcross(u, v) -> np.ndarray:
+    """np.cross of two 3-vectors (the line through two homogeneous points, or the point where two
+    lines meet), the same values without its overhead (~30 µs; called several times a frame)."""
+    return np.array([u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]], dtype=float)
+
+
 def hmeet(l1, l2) -> np.ndarray | None:
-    p = np.cross(l1, l2)
+    p = hcross(l1, l2)
     if abs(p[2]) < 1e-12 * max(1.0, float(np.abs(p[:2]).max())):
         return None
     return p[:2] / p[2]
