@@ -55,19 +55,21 @@ class BladeCentre(ColorPatchCentroid):
         found = self._plate(rgb)
         if isinstance(found, str):
             return Detection.not_found(f"{self.name}: {found}")
-        patch, blocked = found
+        patch, blocked, support = found
         c = plate_top_middle(patch, p.shaded, blocked)
         if isinstance(c, str):
             return Detection.not_found(f"{self.name}: {c}")
-        return Detection(True, (c + patch.offset)[None, :])
+        return Detection(True, (c + patch.offset)[None, :], support=support)
 
-    def _plate(self, rgb: np.ndarray) -> tuple[Patch, np.ndarray] | str:
-        """The plate's patch (margin 6 px) and the occluder's pixels (grown by 1 px) on it, or why
-        not. The plate's pieces split by the occluder are joined: those connected to the largest
-        through the occluder, or close to it. The frame is labelled only within the mask's
-        bounding box and the occluder only around the patch (the same patches as over the whole
-        frame, whose labelling costs ~2 ms at 640x480); over the whole frame only when there
-        are pieces to join."""
+    def _plate(self, rgb: np.ndarray) -> tuple[Patch, np.ndarray, tuple | None] | str:
+        """The plate's patch (margin 6 px), the occluder's pixels (grown by 1 px) on it and the
+        support of the result, or why not. The plate's pieces split by the occluder are joined:
+        those connected to the largest through the occluder, or close to it. The frame is labelled
+        only within the mask's bounding box and the occluder only around the patch (the same
+        patches as over the whole frame, whose labelling costs ~2 ms at 640x480); over the whole
+        frame only when there are pieces to join. The support is the patch and the 1 px the
+        occluder's growing reads around it — none when pieces were joined: their connection
+        through the occluder may run anywhere in the frame, so that result is not windowed."""
         p = self.params
         hsv = hsv_image(rgb)
         mask = morphology(hsv_mask(hsv, p.hsv_low, p.hsv_high), p.open_px, p.close_px)
@@ -101,12 +103,14 @@ class BladeCentre(ColorPatchCentroid):
         ix1, iy1 = min(x1, rx + merged.shape[1]), min(y1, ry + merged.shape[0])
         crop[iy0 - y0:iy1 - y0, ix0 - x0:ix1 - x0] = merged[iy0 - ry:iy1 - ry, ix0 - rx:ix1 - rx]
         patch = Patch(crop, rgb[y0:y1, x0:x1].astype(np.float32), x0, y0, cv2.countNonZero(merged), (H, W))
+        support = None
         if occ is None:                          # 1 px more around the crop for the growing
             ex0, ey0, ex1, ey1 = max(0, x0 - 1), max(0, y0 - 1), min(W, x1 + 1), min(H, y1 + 1)
             occ = dilate(hsv_mask(np.ascontiguousarray(hsv[ey0:ey1, ex0:ex1]), p.occluder_hsv_low,
                                   p.occluder_hsv_high), 1.0)
+            support = (ex0, ey0, ex1, ey1)
             x0, y0, x1, y1 = x0 - ex0, y0 - ey0, x1 - ex0, y1 - ey0
-        return patch, occ[y0:y1, x0:x1] > 0
+        return patch, occ[y0:y1, x0:x1] > 0, support
 
     def _centre(self, patch: Patch):
         if self.params.method == "moments":
