@@ -10,9 +10,9 @@ from pydantic import Field
 
 from uibvs_bt.interfaces import Detection, Frame, RigContext, validate_params
 
-from ..geometry.contours import (contour_tangents, longest_run, outer_contour, straight_part, usable_contour,
-                                 weighted_centroid)
-from ..geometry.coverage import interior_colour
+from ..geometry.contours import (contour_tangents, longest_run, longest_runs, outer_contour, straight_part,
+                                 usable_contour, weighted_centroid)
+from ..geometry.coverage import image_noise, interior_colour
 from ..geometry.lines import intersect, tls_line
 from ..geometry.masks import Patch
 from ..geometry.sections import coverage_sections, grid_sections, MIN_SECTION_WIDTH
@@ -74,24 +74,36 @@ def _hough_lines(shape, pts: np.ndarray, usable: np.ndarray, cfg: WedgeConfig):
     raw = raw.reshape(-1, 3)
     raw = raw[np.argsort(-raw[:, 2], kind="stable")]
     tang = contour_tangents(pts)
-    lines = []
-    for rho, theta, _votes in raw[: 8 * cfg.hough_max_lines]:
-        n = np.array([math.cos(theta), math.sin(theta)])
-        near = (np.abs(pts @ n - rho) <= cfg.line_tol_px) & usable
-        along = tang @ np.array([-n[1], n[0]])
-        # a straight edge is traversed in one direction: this keeps the two flanks of a thin tip apart
-        runs = [longest_run(near & (along > _COS_TANGENT)), longest_run(near & (along < -_COS_TANGENT))]
-        run = max(runs, key=len)
-        if run.size < cfg.min_flank_points:
+    cand = raw[: 8 * cfg.hough_max_lines]
+    normals = np.array([[math.cos(theta), math.sin(theta)] for theta in cand[:, 1]])
+    rho = cand[:, 0].astype(float)
+    # every candidate at once: its contour points, traversed one way or the other (a straight edge
+    # is traversed in one direction: this keeps the two flanks of a thin tip apart), and the
+    # longest run of them
+    near = (np.abs(np.stack([pts @ n for n in normals]) - cand[:, :1]) <= cfg.line_tol_px) & usable
+    along = np.stack([tang @ np.array([-n[1], n[0]]) for n in normals])
+    ways = (near & (along > _COS_TANGENT), near & (along < -_COS_TANGENT))
+    (len0, mem0), (len1, mem1) = longest_runs(ways[0]), longest_runs(ways[1])
+    first = len0 >= len1                             # the longer run; the first way on a tie
+    size = np.where(first, len0, len1)
+    member = np.where(first[:, None], mem0, mem1)
+    # the same edge again: a Hough neighbour (parallel, its run's middle on the line) or mostly
+    # the same contour points
+    mid = (member @ pts) / np.maximum(size, 1)[:, None]           # sums of whole pixels: exact
+    same = (np.abs(normals @ normals.T) > _COS_DUPLICATE) & (np.abs(mid @ normals.T - rho) < cfg.line_tol_px)
+    mf = member.astype(np.float32)
+    same |= mf @ mf.T > 0.5 * np.minimum(size[:, None], size[None, :])
+    kept = []
+    for k in np.flatnonzero(size >= cfg.min_flank_points):
+        if kept and same[k, kept].any():
             continue
-        mid = pts[run].mean(axis=0)
-        rs = set(run.tolist())
-        if any((abs(n @ o[0]) > _COS_DUPLICATE and abs(o[0] @ mid - o[1]) < cfg.line_tol_px)
-               or len(rs & o[3]) > 0.5 * min(len(rs), len(o[3])) for o in lines):
-            continue  # the same edge again (a Hough neighbour, or mostly the same contour points)
-        lines.append((n, float(rho), run, rs))
-        if len(lines) >= cfg.hough_max_lines:
+        kept.append(k)
+        if len(kept) >= cfg.hough_max_lines:
             break
+    lines = []
+    for k in kept:
+        run = longest_run(ways[0][k] if first[k] else ways[1][k])
+        lines.append((normals[k].copy(), float(rho[k]), run, set(run.tolist())))
     if len(lines) < 2:
         return f"found {len(lines)} straight edge(s); a tip needs two"
     best = max(len(l[2]) for l in lines)
@@ -112,42 +124,33 @@ def _pick_pair(lines, pts, mask, centroid, cfg: WedgeConfig, axis_dir):
     slack = cfg.line_tol_px + 1.0
     h, w = mask.shape
     cands = []
-    for i in range(len(lines)):
-        for j in range(i + 1, len(lines)):
-            (ni, ci, ri, si), (nj, cj, rj, sj) = lines[i], lines[j]
-            if len(si & sj) > 0.2 * min(len(si), len(sj)):
-                continue
-            P = intersect(ni, ci, nj, cj)
-            if P is None or not np.all(np.isfinite(P)):
-                continue
-            us = []
-            for n, run in ((ni, ri), (nj, rj)):          # both supports beyond the intersection
-                d = np.array([-n[1], n[0]])
-                tt = (pts[run] - P) @ d
-                if np.quantile(tt, 0.05) >= -slack:
-                    us.append(d)
-                elif np.quantile(tt, 0.95) <= slack:
-                    us.append(-d)
-                else:
-                    break
-            if len(us) < 2:
-                continue
-            wedge = math.degrees(math.acos(float(np.clip(us[0] @ us[1], -1.0, 1.0))))
-            if not cfg.min_wedge_deg <= wedge <= cfg.max_wedge_deg:
-                continue
-            gap = float(np.linalg.norm(pts - P, axis=1).min())
-            if gap > cfg.max_tip_gap_px:
-                continue
-            pi = np.round(P).astype(int)
-            if gap > 1.5 and 0 <= pi[0] < w and 0 <= pi[1] < h and mask[pi[1], pi[0]]:
-                continue  # the lines cross inside the patch, not at a tip
-            b = us[0] + us[1]
-            b /= np.linalg.norm(b)
-            if (centroid - P) @ b <= 0:
-                continue
-            if axis_dir is not None and float(-b @ axis_dir) < 0.5:
-                continue
-            cands.append((wedge, min(len(ri), len(rj)), i, j, P, b, gap))
+    pairs = [(i, j) for i in range(len(lines)) for j in range(i + 1, len(lines))
+             if len(lines[i][3] & lines[j][3]) <= 0.2 * min(len(lines[i][3]), len(lines[j][3]))]
+    P, side = _pair_geometry(lines, pairs, pts, slack)
+    for k, (i, j) in enumerate(pairs):
+        if side[k, 0] == 0 or side[k, 1] == 0:
+            continue                     # no intersection, or a support on both sides of it
+        (ni, ci, ri, si), (nj, cj, rj, sj) = lines[i], lines[j]
+        # each line's direction away from the tip
+        us = [np.array([-n[1], n[0]]) if sd > 0 else -np.array([-n[1], n[0]])
+              for n, sd in ((ni, side[k, 0]), (nj, side[k, 1]))]
+        wedge = math.degrees(math.acos(float(np.clip(us[0] @ us[1], -1.0, 1.0))))
+        if not cfg.min_wedge_deg <= wedge <= cfg.max_wedge_deg:
+            continue
+        Pk = P[k].copy()
+        gap = float(np.linalg.norm(pts - Pk, axis=1).min())
+        if gap > cfg.max_tip_gap_px:
+            continue
+        pi = np.round(Pk).astype(int)
+        if gap > 1.5 and 0 <= pi[0] < w and 0 <= pi[1] < h and mask[pi[1], pi[0]]:
+            continue  # the lines cross inside the patch, not at a tip
+        b = us[0] + us[1]
+        b /= np.linalg.norm(b)
+        if (centroid - Pk) @ b <= 0:
+            continue
+        if axis_dir is not None and float(-b @ axis_dir) < 0.5:
+            continue
+        cands.append((wedge, min(len(ri), len(rj)), i, j, Pk, b, gap))
     if not cands:
         return f"no two of the {len(lines)} straight edges meet at a tip"
     corners = []   # best-supported pair per corner, strongest corners first
@@ -178,6 +181,46 @@ def _pick_pair(lines, pts, mask, centroid, cfg: WedgeConfig, axis_dir):
     return P, i, j
 
 
+def _pair_geometry(lines, pairs, pts, slack):
+    """For each pair of lines: their intersection P (`intersect`, all at once; NaN where they are
+    parallel) and, per line, on which side of P along the line its supporting contour run lies:
+    +1 (95 % of it beyond −slack), −1 (95 % before +slack), 0 (both sides, or no P)."""
+    P = np.full((len(pairs), 2), np.nan)
+    side = np.zeros((len(pairs), 2), int)
+    if not pairs:
+        return P, side
+    ij = np.array(pairs)
+    A = np.array([[lines[i][0], lines[j][0]] for i, j in pairs], dtype=float)     # (M, 2, 2)
+    c = np.array([[lines[i][1], lines[j][1]] for i, j in pairs], dtype=float)
+    det = A[:, 0, 0] * A[:, 1, 1] - A[:, 0, 1] * A[:, 1, 0]
+    solvable = np.abs(det) >= 1e-9
+    if solvable.any():
+        P[solvable] = np.linalg.solve(A[solvable], c[solvable][..., None])[..., 0]
+    good = np.all(np.isfinite(P), axis=1)
+    for col in (0, 1):
+        for l in np.unique(ij[good, col]):
+            k = np.flatnonzero(good & (ij[:, col] == l))
+            n, run = lines[l][0], lines[l][2]
+            d = np.array([-n[1], n[0]])
+            tt = ((pts[run][None] - P[k][:, None]) @ d)                       # (pairs, run)
+            side[k, col] = np.where(_quantiles(tt, 0.05) >= -slack, 1, np.where(_quantiles(tt, 0.95) <= slack, -1, 0))
+    return P, side
+
+
+def _quantiles(a: np.ndarray, q: float) -> np.ndarray:
+    """np.quantile(a, q, axis=1) (its default linear method, the same arithmetic) without its
+    overhead."""
+    n = a.shape[1]
+    h = (n - 1) * q
+    i = math.floor(h)
+    if h >= n - 1:
+        return a.max(axis=1)
+    part = np.partition(a, (i, i + 1), axis=1)
+    lo, hi = part[:, i], part[:, i + 1]
+    g, d = h - i, hi - lo
+    return hi - d * (1 - g) if g >= 0.5 else lo + d * g
+
+
 def _mirror_error(pts: np.ndarray, P: np.ndarray, b: np.ndarray, dist: np.ndarray) -> float:
     """Mean distance (px, capped at 10) from the contour mirrored about the line through P along b
     to the contour itself."""
@@ -200,13 +243,14 @@ def _bisector(flanks, P, centroid):
     return b / np.linalg.norm(b), math.degrees(math.acos(float(np.clip(us[0] @ us[1], -1.0, 1.0))))
 
 
-def _section_edges(patch: Patch, P, b, flanks, s_vals, c_in, cfg: WedgeConfig, blocked):
-    """Sub-pixel points of both flanks from cross-sections perpendicular to the bisector b."""
+def _section_edges(patch: Patch, P, b, flanks, s_vals, c_in, cfg: WedgeConfig, blocked, noise=None):
+    """Sub-pixel points of both flanks from cross-sections perpendicular to the bisector b
+    (`noise`: image_noise(patch.rgb), when known)."""
     p = np.array([-b[1], b[0]])
     Q = P + s_vals[:, None] * b
     tk = [(c - Q @ n) / (n @ p) for n, c in flanks]
     lo, hi = np.minimum(tk[0], tk[1]), np.maximum(tk[0], tk[1])
-    width, mid, ok = coverage_sections(patch, Q, p, lo, hi, c_in, cfg, blocked)
+    width, mid, ok = coverage_sections(patch, Q, p, lo, hi, c_in, cfg, blocked, noise)
     e_lo = Q + (mid - width / 2)[:, None] * p
     e_hi = Q + (mid + width / 2)[:, None] * p
     first_low = (tk[0] < tk[1])[:, None]
@@ -284,6 +328,7 @@ def find_wedge(patch: Patch, pts: np.ndarray, usable: np.ndarray, centroid: np.n
     apex = pts[int(np.argmin(np.linalg.norm(pts - P, axis=1)))]
     far_point = P + (1.0 - cfg.exclude_base_frac) * min(far) * b
     c_in = interior_colour(patch)
+    noise = image_noise(patch.rgb)                 # the same for every set of sections of this patch
 
     fits = None
     for _ in range(max(1, cfg.refine_iterations)):
@@ -294,7 +339,7 @@ def find_wedge(patch: Patch, pts: np.ndarray, usable: np.ndarray, centroid: np.n
             return (f"flanks too short: {max(0.0, s_max - s_min):.1f} px left after excluding the tip "
                     f"(exclude_tip_px={cfg.exclude_tip_px:g}) and base (exclude_base_frac={cfg.exclude_base_frac:g})")
         s_vals = np.arange(s_min, s_max, cfg.section_step_px)
-        e0, e1 = _section_edges(patch, P, b, flanks, s_vals, c_in, cfg, blocked)
+        e0, e1 = _section_edges(patch, P, b, flanks, s_vals, c_in, cfg, blocked, noise)
         res = _fit_two_flanks((e0, e1), cfg, [n for n, _ in flanks])
         if isinstance(res, str):
             return res
@@ -315,7 +360,7 @@ def find_wedge(patch: Patch, pts: np.ndarray, usable: np.ndarray, centroid: np.n
         return f"refined tip lies {gap:.1f} px off the patch (max_tip_gap_px={cfg.max_tip_gap_px:g})"
     w = _finish(P, b, wedge, flanks, fits, apex, cfg)
     if isinstance(w, Wedge):
-        g = _grid_refine(patch, P, b, flanks, s_min, s_max, c_in, cfg, blocked)
+        g = _grid_refine(patch, P, b, flanks, s_min, s_max, c_in, cfg, blocked, noise)
         if g is not None and np.linalg.norm(g[0] - P) <= _GRID_MAX_MOVE_PX and g[1] <= cfg.max_tip_std_px:
             w.vertex, w.tip_std_px = g[0], g[1]
     return w
@@ -325,7 +370,7 @@ _GRID_MAX_MOVE_PX = 1.5
 _GRID_MAX_TILT = math.cos(math.radians(35.0))   # bisector this close to a grid axis for row sections
 
 
-def _grid_refine(patch: Patch, P, b, flanks, s_min, s_max, c_in, cfg: WedgeConfig, blocked):
+def _grid_refine(patch: Patch, P, b, flanks, s_min, s_max, c_in, cfg: WedgeConfig, blocked, noise=None):
     """The vertex again from sections along whole pixel rows (or columns) — the grid of an aliased
     image, whose edges `fit_grid_flanks` then models as a staircase — when the wedge's bisector is
     within 35° of a grid axis: (vertex, predicted σ), or None when that does not apply or the
@@ -352,7 +397,8 @@ def _grid_refine(patch: Patch, P, b, flanks, s_min, s_max, c_in, cfg: WedgeConfi
             return None
         xs.append((c - n[1] * rows) / n[0])
     lo, hi = np.minimum(xs[0], xs[1]), np.maximum(xs[0], xs[1])
-    W, M, ok = grid_sections(rgb, rows, lo, hi, c_in, cfg, blk)
+    # (the noise of the transposed crop is measured along its rows, the original's columns)
+    W, M, ok = grid_sections(rgb, rows, lo, hi, c_in, cfg, blk, None if swap else noise)
     ok &= W >= MIN_SECTION_WIDTH
     if ok.sum() < cfg.min_flank_points:
         return None

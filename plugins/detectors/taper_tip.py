@@ -11,7 +11,7 @@ from pydantic import Field, model_validator
 from uibvs_bt.interfaces import Detection, Frame, RigContext, validate_params
 
 from ..geometry.contours import narrow_end
-from ..geometry.coverage import interior_colour
+from ..geometry.coverage import image_noise, interior_colour
 from ..geometry.lines import tls_line
 from ..geometry.masks import (components, cut_patch, dilate, frame_rgb, hsv_image, hsv_mask, morphology,
                               Patch, shadow_mask, too_small_reason)
@@ -108,11 +108,15 @@ class TaperTip:
         p = self.params
         if p.symmetric:
             return find_symmetric_taper(patch, self.cfg, p.window_frac, blocked, toward=toward)
-        w = find_taper(patch, self.cfg, p.window_frac, blocked, toward=toward)
-        if p.symmetric is None and p.mode == "shadow":
+        both = p.symmetric is None and p.mode == "shadow"
+        # the tip end and the interior colour, found once for both fits
+        end = _tip_end(patch, blocked, toward) if both else None
+        c_in = interior_colour(patch) if both else None
+        w = find_taper(patch, self.cfg, p.window_frac, blocked, toward=toward, end=end, c_in=c_in)
+        if both:
             # a short, wide taper has too few rows for a line per flank: take the symmetric fit
             # when it predicts the smaller error
-            ws = find_symmetric_taper(patch, self.cfg, p.window_frac, blocked, toward=toward)
+            ws = find_symmetric_taper(patch, self.cfg, p.window_frac, blocked, toward=toward, end=end, c_in=c_in)
             if not isinstance(ws, str) and (isinstance(w, str) or ws.tip_std_px < w.tip_std_px):
                 return ws
         return w
@@ -152,24 +156,25 @@ def tip_shadow_distance(tool: Detection, shadow: Detection) -> float | None:
 
 
 def find_symmetric_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blocked: np.ndarray | None = None,
-                         step: float = 0.5, toward=None) -> Wedge | str:
+                         step: float = 0.5, toward=None, end=None, c_in=None) -> Wedge | str:
     """Tip of a taper that is mirror-symmetric about its axis (the shadow of a cone on a plane,
     with the strip of its shaft's shadow behind it): the axis from the chord middles of sections
     across the strip; along it, a ramp-and-plateau model of the chord lengths near the tip (the
     width grows linearly from zero at the tip and levels off into the strip) fitted by brute force
     over the tip and shoulder positions. Two unknowns for the taper instead of a line per flank,
     so a taper only a few pixels long still gives a tip; a taper longer than ~2.5 strip widths is
-    left to `find_taper`."""
-    end = _tip_end(patch, blocked, toward)
+    left to `find_taper`. (`end`, `c_in`: `_tip_end` and the interior colour, when known.)"""
+    end = _tip_end(patch, blocked, toward) if end is None else end
     if isinstance(end, str):
         return end
     c, a, length = end
-    c_in = interior_colour(patch)
+    c_in = interior_colour(patch) if c_in is None else c_in
     ys, xs = np.nonzero(patch.mask)
     pix = np.column_stack([xs, ys]).astype(float)
+    noise = image_noise(patch.rgb)
     for _ in range(2):                               # refine the axis from the strip's chord middles
         s_vals, Q, p, (width, mid, ok) = _strip_sections(patch, pix, c, a, length, c_in, cfg, window_frac,
-                                                         blocked, step)
+                                                         blocked, step, noise)
         good = ok & (width > 0.3)
         if good.sum() < cfg.min_flank_points:
             return (f"only {int(good.sum())} clean cross-sections along the taper; need min_flank_points="
@@ -231,7 +236,8 @@ def find_symmetric_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blo
     return Wedge(tip, a, wedge, (sig, sig), (len(k), len(k)), apex, tuple((tip, nn) for nn in normals), std)
 
 
-def _strip_sections(patch: Patch, pix, c, a, length, c_in, cfg: WedgeConfig, window_frac: float, blocked, step):
+def _strip_sections(patch: Patch, pix, c, a, length, c_in, cfg: WedgeConfig, window_frac: float, blocked, step,
+                    noise=None):
     """Cross-sections of the patch every `step` px along the axis c + s·a, from 4 px beyond its tip
     back over `window_frac` of its length: (s, section points, section direction, (width, middle,
     ok) per section)."""
@@ -250,30 +256,41 @@ def _strip_sections(patch: Patch, pix, c, a, length, c_in, cfg: WedgeConfig, win
     lo = np.where(have, lo, q0)
     hi = np.where(have, hi, q0)
     Q = c + s_vals[:, None] * a
-    return s_vals, Q, p, coverage_sections(patch, Q, p, lo, hi, c_in, cfg, blocked)
+    return s_vals, Q, p, coverage_sections(patch, Q, p, lo, hi, c_in, cfg, blocked, noise)
 
 
 def _ramp_fit(dk: np.ndarray, wk: np.ndarray, span: float):
     """Brute-force fit of W = Wp·clip((d − d_tip)/(d_h − d_tip), 0, 1) to the widths `wk` at
-    distances `dk`: (cost, d_tip, d_h, Wp), or None when the width does not grow from a tip."""
-    DT, DH = np.meshgrid(np.arange(-1.5, 0.5 * span, 0.25), np.arange(-0.5, span, 0.25), indexing="ij")
-    valid = DH >= DT + 1.0
-    F = np.clip((dk[None, None, :] - DT[..., None]) / np.maximum(DH - DT, 1e-3)[..., None], 0.0, 1.0)
-    FF = np.einsum("ijk,ijk->ij", F, F)
-    WP = np.einsum("ijk,k->ij", F, wk) / np.maximum(FF, 1e-9)
+    distances `dk`: (cost, d_tip, d_h, Wp), or None when the width does not grow from a tip.
+    (Only the cells with d_h ≥ d_tip + 1 are evaluated: the others are never chosen.)"""
+    dt_ = np.arange(-1.5, 0.5 * span, 0.25)
+    dh_ = np.arange(-0.5, span, 0.25)
+    it, ih = np.nonzero(dh_[None, :] >= dt_[:, None] + 1.0)           # the valid cells, in grid order
+    if not it.size:
+        return None
+    DT, DH = dt_[it], dh_[ih]
+    F = dk - DT[:, None]
+    F /= np.maximum(DH - DT, 1e-3)[:, None]
+    np.maximum(F, 0.0, out=F)
+    np.minimum(F, 1.0, out=F)
+    FF = np.einsum("ck,ck->c", F, F)
+    WP = np.einsum("ck,k->c", F, wk) / np.maximum(FF, 1e-9)
     C2 = float(wk @ wk) - WP * WP * FF
-    C2 = np.where(valid & (FF > 0) & (WP > 0), C2, np.inf)
-    i, j = np.unravel_index(int(np.argmin(C2)), C2.shape)
-    return None if not np.isfinite(C2[i, j]) else (float(C2[i, j]), float(DT[i, j]), float(DH[i, j]), float(WP[i, j]))
+    C2 = np.where((FF > 0) & (WP > 0), C2, np.inf)
+    j = int(np.argmin(C2))
+    return None if not np.isfinite(C2[j]) else (float(C2[j]), float(DT[j]), float(DH[j]), float(WP[j]))
 
 
-def _occluded_end(mask, blocked, c, a, length, end_frac=0.15):
-    """Fraction of blocked pixels around the end of the patch that `a` points to."""
-    ys, xs = np.nonzero(mask)
-    s = (np.column_stack([xs, ys]) - c) @ a
+def _occluded_end(mask, blocked, c, a, length, end_frac=0.15, pts=None):
+    """Fraction of blocked pixels around the end of the patch that `a` points to (`pts`: the
+    mask's pixels (x, y) in np.nonzero order, when known)."""
+    if pts is None:
+        ys, xs = np.nonzero(mask)
+        pts = np.column_stack([xs, ys])
+    s = (pts - c) @ a
     sel = s >= s.max() - end_frac * length
     end = np.zeros_like(mask, dtype=np.uint8)
-    end[ys[sel], xs[sel]] = 1
+    end[pts[sel, 1], pts[sel, 0]] = 1
     ring = (dilate(end, 3.0) > 0) & (mask == 0)
     return float(blocked[ring].mean()) if ring.any() else 0.0
 
@@ -288,12 +305,15 @@ def _tip_end(patch: Patch, blocked, toward):
     to the tool and the far end (a shadow's flat end) must not pass for it.
     """
     c, a, length = narrow_end(patch.mask)
-    if blocked is not None and _occluded_end(patch.mask, blocked, c, a, length) > \
-            _occluded_end(patch.mask, blocked, c, -a, length) + _HIDDEN_END:
+    pts = None
+    if blocked is not None or toward is not None:
+        ys, xs = np.nonzero(patch.mask)
+        pts = np.column_stack([xs, ys])
+    if blocked is not None and _occluded_end(patch.mask, blocked, c, a, length, pts=pts) > \
+            _occluded_end(patch.mask, blocked, c, -a, length, pts=pts) + _HIDDEN_END:
         a = -a                                     # that end is cut off by an occluder, not a tip
     if toward is not None:
-        ys, xs = np.nonzero(patch.mask)
-        s = (np.column_stack([xs, ys]) - c) @ a
+        s = (pts - c) @ a
         ends = c + np.outer([s.max(), s.min()], a)
         d = np.linalg.norm(ends - np.asarray(toward, float), axis=1)
         if d[0] > d[1]:
@@ -305,7 +325,7 @@ _HIDDEN_END = 0.2            # fraction of the ring around a patch end on an occ
 
 
 def find_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blocked: np.ndarray | None = None,
-               sampling: str = "auto", toward=None) -> Wedge | str:
+               sampling: str = "auto", toward=None, end=None, c_in=None) -> Wedge | str:
     """Geometric tip of a tapered patch (a shaft ending in a cone, or just a cone).
 
     Principal axis → narrow end → sections along whole pixel rows (or columns, for an axis nearer
@@ -315,8 +335,8 @@ def find_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blocked: np.n
     chord ends (`fit_grid_flanks`: straight least squares, or for an aliased image the
     half-pixel staircase it must produce) → their intersection. Rows follow the pixel grid so
     that a point-sampled renderer's steps are modelled exactly; a chord needs no perpendicular
-    section to end on both flanks."""
-    end = _tip_end(patch, blocked, toward)
+    section to end on both flanks. (`end`, `c_in`: `_tip_end` and the interior colour, when known.)"""
+    end = _tip_end(patch, blocked, toward) if end is None else end
     if isinstance(end, str):
         return end
     c, a, length = end
@@ -337,7 +357,7 @@ def find_taper(patch: Patch, cfg: WedgeConfig, window_frac: float, blocked: np.n
         return f"patch too short ({length:.0f} px) for a taper"
     rows = int(tip_px[1]) + dr * (BEYOND_TIP_ROWS - np.arange(n_back + BEYOND_TIP_ROWS + 1))
     lo, hi = _row_bounds(ys, xs, tip_px, a, dr, rows)
-    W, M, ok = grid_sections(rgb, rows, lo, hi, interior_colour(patch), cfg, blk)
+    W, M, ok = grid_sections(rgb, rows, lo, hi, interior_colour(patch) if c_in is None else c_in, cfg, blk)
     use = ok & (W >= MIN_SECTION_WIDTH)
     _drop_beyond_tip(use)
     k_ok = np.flatnonzero(use)

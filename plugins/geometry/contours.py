@@ -43,21 +43,76 @@ def usable_contour(patch: Patch, pts: np.ndarray) -> np.ndarray:
 
 
 def longest_run(flags: np.ndarray, max_gap: int = 2) -> np.ndarray:
-    """Indices of the longest circular run of True in `flags`, bridging gaps of ≤ max_gap."""
+    """Indices of the longest circular run of True in `flags`, bridging gaps of ≤ max_gap (the
+    first longest, counting from the run after the last gap; a run across the end wraps)."""
     idx = np.flatnonzero(flags)
-    n = flags.size
-    if idx.size == 0:
+    m = idx.size
+    if m == 0:
         return idx
-    nxt = np.diff(idx, append=idx[0] + n)
-    breaks = np.flatnonzero(nxt > max_gap + 1)
-    if breaks.size == 0:
+    gap = np.empty(m, idx.dtype)                   # to the next True, circularly
+    np.subtract(idx[1:], idx[:-1], out=gap[:-1])
+    gap[-1] = idx[0] + flags.size - idx[-1]
+    ends = np.flatnonzero(gap > max_gap + 1)       # last index of each run
+    if ends.size == 0:
         return idx
-    start = (breaks[-1] + 1) % idx.size
-    order = np.roll(idx, -start)
-    gaps = np.roll(nxt, -start)
-    cuts = np.flatnonzero(gaps > max_gap + 1) + 1
-    runs = np.split(order, cuts[:-1])
-    return max(runs, key=len)
+    start = (int(ends[-1]) + 1) % m                # the runs start after the last gap
+    first = (int(ends[0]) - start) % m + 1         # the run from `start`, wrapping if need be
+    lens = np.diff(ends)
+    if lens.size == 0 or first >= lens.max():
+        return idx[start:start + first] if start + first <= m else np.concatenate([idx[start:], idx[:ends[0] + 1]])
+    k = int(np.argmax(lens))
+    return idx[ends[k] + 1:ends[k + 1] + 1]
+
+
+def longest_runs(flags: np.ndarray, max_gap: int = 2) -> tuple[np.ndarray, np.ndarray]:
+    """`longest_run` of every row of `flags` (rows, n) at once: its length per row, and its
+    members as a mask (rows, n)."""
+    rows, n = flags.shape
+    length = np.zeros(rows, int)
+    member = np.zeros((rows, n), bool)
+    r, c = np.nonzero(flags)
+    if not r.size:
+        return length, member
+    cnt = np.bincount(r, minlength=rows)
+    have = np.flatnonzero(cnt)
+    first = np.cumsum(cnt) - cnt                   # each row's first True (in r, c)
+    last = first + cnt - 1
+    gap = np.empty_like(c)                         # to the next True of the row, circularly
+    gap[:-1] = c[1:] - c[:-1]
+    gap[last[have]] = c[first[have]] + n - c[last[have]]
+    ends = np.flatnonzero(gap > max_gap + 1)       # last True of each run
+    length[have] = cnt[have]                       # no gap: the whole row is one run
+    lo, hi = np.zeros(rows, int), np.full(rows, n - 1)   # the best run's first and last column
+    if ends.size:
+        er = r[ends]
+        k0 = np.searchsorted(er, np.arange(rows))  # each row's first and last run end
+        k1 = np.searchsorted(er, np.arange(rows), side="right") - 1
+        some = np.flatnonzero(k1 >= k0)
+        # the run across the row's end (after its last gap, up to its first) comes first, then
+        # the others in order; the first longest wins
+        length[some] = cnt[some] + ends[k0[some]] - ends[k1[some]]
+        nxt = ends[k1[some]] + 1
+        lo[some] = c[np.where(nxt > last[some], first[some], nxt)]
+        hi[some] = c[ends[k0[some]]]
+        inner = np.flatnonzero(er[1:] == er[:-1])
+        if inner.size:
+            ilen = ends[inner + 1] - ends[inner]
+            best = np.full(rows, -1)
+            np.maximum.at(best, er[inner], ilen)
+            row_i = er[inner]
+            # the first inner run of its row with the row's best inner length, if longer than the wrap run
+            win = (ilen == best[row_i]) & (ilen > length[row_i])
+            wi = np.flatnonzero(win)
+            wi = wi[np.unique(row_i[wi], return_index=True)[1]]
+            rw = row_i[wi]
+            length[rw] = ilen[wi]
+            lo[rw] = c[ends[inner[wi]] + 1]
+            hi[rw] = c[ends[inner[wi] + 1]]
+    col = np.arange(n)
+    wrap = lo > hi
+    member = flags & np.where(wrap[:, None], (col >= lo[:, None]) | (col <= hi[:, None]),
+                              (col >= lo[:, None]) & (col <= hi[:, None]))
+    return length, member
 
 
 def straight_part(q: np.ndarray, kink_px: float = 1.0) -> np.ndarray:
@@ -70,10 +125,9 @@ def straight_part(q: np.ndarray, kink_px: float = 1.0) -> np.ndarray:
     m = seed.mean(axis=0)
     _, vecs = np.linalg.eigh(np.cov((seed - m).T))
     off = np.abs((q - m) @ vecs[:, 0]) > kink_px
-    for i in range(len(seed), len(q) - 2):
-        if off[i] and off[i + 1] and off[i + 2]:
-            return q[:i]
-    return q
+    i0 = len(seed)
+    three = np.flatnonzero(off[i0:-2] & off[i0 + 1:-1] & off[i0 + 2:])   # three in a row off the line
+    return q[:i0 + int(three[0])] if three.size else q
 
 
 def contour_tangents(pts: np.ndarray, k: int = 3) -> np.ndarray:

@@ -19,7 +19,7 @@ _END_DIFF_MIN, _END_DIFF_FRAC = 10.0, 0.1  # both ends' colours within max(10, 0
 
 
 def coverage_sections(patch: Patch, Q: np.ndarray, p: np.ndarray, lo: np.ndarray, hi: np.ndarray,
-                       c_in: np.ndarray, cfg: WedgeConfig, blocked: np.ndarray | None):
+                       c_in: np.ndarray, cfg: WedgeConfig, blocked: np.ndarray | None, noise: float | None = None):
     """Width and middle of the object along parallel cross-sections: (width, mid, ok) per section.
 
     Section k runs through Q[k] along p; the object is expected between offsets lo[k] and hi[k]
@@ -31,29 +31,30 @@ def coverage_sections(patch: Patch, Q: np.ndarray, p: np.ndarray, lo: np.ndarray
     where the object is narrower than the blur. A uniform error in the inside colour only scales
     the widths, which does not move the point where they reach zero. Sections that cross anything
     the two colours do not explain, leave the crop, touch a blocked pixel, or see coverage beyond
-    blur beyond the measured edges are marked not ok."""
+    blur beyond the measured edges are marked not ok. (`noise`: image_noise(patch.rgb), when known.)"""
     R = cfg.edge_window_px
     length = hi - lo + 2 * R
     K = int(math.ceil(length.max() / 0.5)) + 1
     frac = np.linspace(0.0, 1.0, K)
     t = (lo - R)[:, None] + length[:, None] * frac[None, :]
-    xy = Q[:, None, :] + t[:, :, None] * p
+    xs, ys = Q[:, :1] + t * p[0], Q[:, 1:] + t * p[1]     # the sample points (S, K)
     h, w = patch.mask.shape
-    ok = np.all((xy[..., 0] >= 0) & (xy[..., 0] <= w - 1) & (xy[..., 1] >= 0) & (xy[..., 1] <= h - 1), axis=1)
+    ok = np.all((xs >= 0) & (xs <= w - 1) & (ys >= 0) & (ys <= h - 1), axis=1)
     if blocked is not None:
-        xi = np.clip(np.round(xy[..., 0]).astype(int), 0, w - 1)
-        yi = np.clip(np.round(xy[..., 1]).astype(int), 0, h - 1)
+        xi = np.clip(np.round(xs).astype(int), 0, w - 1)
+        yi = np.clip(np.round(ys).astype(int), 0, h - 1)
         ok &= ~np.any(blocked[yi, xi] > 0, axis=1)
-    prof = cv2.remap(patch.rgb, np.ascontiguousarray(xy[..., 0], np.float32),
-                     np.ascontiguousarray(xy[..., 1], np.float32), cv2.INTER_LINEAR,
+    prof = cv2.remap(patch.rgb, xs.astype(np.float32), ys.astype(np.float32), cv2.INTER_LINEAR,
                      borderMode=cv2.BORDER_REPLICATE).astype(float)          # (S, K, 3)
-    cL, cR = prof[:, :2].mean(axis=1), prof[:, -2:].mean(axis=1)
-    c_out = cL[:, None, :] + (cR - cL)[:, None, :] * frac[None, :, None]
-    d = c_in[None, None, :] - c_out
-    dd = np.einsum("skc,skc->sk", d, d)
-    diff = prof - c_out
-    contrast = np.sqrt(dd)
-    noise = 4.0 * image_noise(patch.rgb)          # ~4σ of the pixel noise, so tests scale with it
+    cL, cR = (prof[:, 0] + prof[:, 1]) / 2, (prof[:, -2] + prof[:, -1]) / 2
+    # outside colour cL + (cR − cL)·frac, built on (S, K·3) rows: broadcasting over the colour
+    # axis alone is slow
+    S = len(prof)
+    c_out = (np.tile(cL, K) + np.tile(cR - cL, K) * np.repeat(frac, 3)).reshape(S, K, 3)
+    d = (np.tile(c_in, K) - c_out.reshape(S, -1)).reshape(S, K, 3)
+    contrast = np.sqrt(np.einsum("skc,skc->sk", d, d))
+    # ~4σ of the pixel noise, so tests scale with it
+    noise = 4.0 * (image_noise(patch.rgb) if noise is None else noise)
     cov, resid, gain = mix_coverage(prof, c_out, c_in, cfg.shaded)
     ok &= contrast.min(axis=1) >= cfg.min_contrast
     # both ends must see the same background: a section whose one end lies in, e.g., a shadow
@@ -96,7 +97,7 @@ def _mix3(prof: np.ndarray, c_left: np.ndarray, c_right: np.ndarray, c_in: np.nd
 
 
 def grid_sections(rgb: np.ndarray, rows: np.ndarray, lo: np.ndarray, hi: np.ndarray, c_in: np.ndarray,
-                  cfg: WedgeConfig, blocked: np.ndarray | None = None):
+                  cfg: WedgeConfig, blocked: np.ndarray | None = None, noise: float | None = None):
     """Chord length W, chord middle M (column units) and ok of the object along whole pixel rows.
 
     Row k is sampled at its pixel centres from column lo[k] − R to hi[k] + R (R = edge_window_px)
@@ -107,7 +108,7 @@ def grid_sections(rgb: np.ndarray, rows: np.ndarray, lo: np.ndarray, hi: np.ndar
     the pixel count and centre for point-sampled (aliased) ones, whose edges then lie on the
     half-pixel staircase `_edge_line` models. Rows whose ends are not plain background, that leave
     the crop, touch a blocked pixel, hold colours the model does not explain or coverage beyond
-    the chord are not ok."""
+    the chord are not ok. (`noise`: image_noise(rgb), when known.)"""
     H, Wd = rgb.shape[:2]
     R = cfg.edge_window_px
     c0 = np.floor(lo - R).astype(int)
@@ -127,20 +128,24 @@ def grid_sections(rgb: np.ndarray, rows: np.ndarray, lo: np.ndarray, hi: np.ndar
     sr = np.arange(S)
     cL = prof[:, :2].mean(axis=1)
     cR = prof[sr[:, None], np.stack([n - 2, n - 1], axis=1)].mean(axis=1)
-    noise = 4.0 * image_noise(rgb)
+    noise = 4.0 * (image_noise(rgb) if noise is None else noise)
     end_tol = max(_END_DIFF_MIN, noise)
     ok &= np.linalg.norm(prof[:, 0] - prof[:, 1], axis=1) <= end_tol
     ok &= np.linalg.norm(prof[sr, n - 1] - prof[sr, n - 2], axis=1) <= end_tol
     frac = np.minimum(kk[None, :], (n - 1)[:, None]) / (n - 1)[:, None]
-    c_out = cL[:, None, :] + (cR - cL)[:, None, :] * frac[..., None]
+    c_out = (np.tile(cL, K) + np.tile(cR - cL, K) * np.repeat(frac, 3, axis=1)).reshape(S, K, 3)
     cov, resid, gain = mix_coverage(prof, c_out, c_in, cfg.shaded)
     contrast = np.minimum(np.linalg.norm(c_in - cL, axis=1), np.linalg.norm(c_in - cR, axis=1))
     ends_differ = np.linalg.norm(cL - cR, axis=1) > np.maximum(end_tol, _END_DIFF_FRAC * contrast)
     three = np.zeros(S, bool)
     gL = gR = None
     if cfg.shaded and ends_differ.any():
-        cov3, gL, gR, gain3, good = _mix3(prof, cL, cR, c_in)
-        three = ends_differ & good
+        # only the rows whose ends differ use the three-colour model (it is per row)
+        k = np.flatnonzero(ends_differ)
+        c3, l3, r3, g3, good = _mix3(prof[k], cL[k], cR[k], c_in)
+        three[k] = good
+        cov3, gL, gR, gain3 = np.zeros(cov.shape), np.zeros(cov.shape), np.zeros(cov.shape), np.zeros(S)
+        cov3[k], gL[k], gR[k], gain3[k] = c3, l3, r3, g3
         cov = np.where(three[:, None], cov3, cov)
         resid = np.where(three[:, None], 0.0, resid)
         gain = np.where(three[:, None], gain3[:, None], gain)
