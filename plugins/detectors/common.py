@@ -106,10 +106,19 @@ def largest_patch(frame: Frame, p: PatchParams, name: str, kind: str, margin: in
     return cut_patch(rgb, labels, stats[0], margin=margin)
 
 
-def wedge_detection(w: Wedge, patch: Patch) -> Detection:
+def patch_box(patch: Patch) -> tuple[int, int, int, int]:
+    """The image box a patch was cut from (its mask, margins included): what a fit on it read."""
+    h, w = patch.mask.shape
+    return patch.x0, patch.y0, patch.x0 + w, patch.y0 + h
+
+
+def wedge_detection(w: Wedge, patch: Patch, support: bool = True) -> Detection:
+    """The wedge's vertex as a detection; with `support`, the patch's box is its support (the
+    fit read nothing else), so the run tracks it in a window."""
     conf = float(math.exp(-w.tip_std_px / _CONFIDENCE_SCALE_PX))
     return Detection(True, (w.vertex + patch.offset)[None, :],
-                     angle=float(math.atan2(w.pointing[1], w.pointing[0])), confidence=conf)
+                     angle=float(math.atan2(w.pointing[1], w.pointing[0])), confidence=conf,
+                     support=patch_box(patch) if support else None)
 
 
 BAND_HSV = ((100, 120, 40), (130, 255, 255))

@@ -101,7 +101,10 @@ class TaperTip:
         w = self.tip_of(patch, blocked_crop, toward)
         if isinstance(w, str):
             return Detection.not_found(f"{self.name} ({p.mode}): {w}")
-        return wedge_detection(w, patch)
+        # the shadow mask compares each pixel with the surface's brightness over the whole frame
+        # (a median, on a grid anchored at the image's corner): on a crop it is not the same mask,
+        # so a shadow is looked for in the full frame every time
+        return wedge_detection(w, patch, support=p.mode == "color")
 
     def tip_of(self, patch: Patch, blocked: np.ndarray | None, toward=None) -> Wedge | str:
         """The taper's tip in `patch`; `toward` (patch coordinates) picks the end nearer it."""
