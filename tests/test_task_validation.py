@@ -850,3 +850,17 @@ def test_cli_schema(capsys, reg):
         errors = [e.message for e in validator.iter_errors(yaml.safe_load(task_file.read_text()))]
         assert not errors, (task_file.name, errors)
     assert list(validator.iter_errors(yaml.safe_load(textwrap.dedent(BAD))))
+
+
+def test_a_rig_or_include_name_the_file_system_cannot_hold_is_a_located_error(tmp_path):
+    """Found by the fuzz test: a 5000-character `rig:` made Path.is_file() raise OSError."""
+    from uibvs_bt.tree.spec import read_task_file
+    name = "x" * 5000 + ".yaml"
+    f = tmp_path / "rig.yaml"
+    f.write_text(f"task: t\nrig: {name}\ntree: {{wait: {{ticks: 1}}}}\n")
+    with pytest.raises(InvalidFile, match="not found"):
+        read_task_file(f).rig_file()
+    g = tmp_path / "include.yaml"
+    g.write_text(f"task: t\ninclude: [{name}]\ntree: {{wait: {{ticks: 1}}}}\n")
+    with pytest.raises(InvalidFile):
+        load_task(g, default_registry())

@@ -315,8 +315,11 @@ class TaskLoader:
     def _resolve_include(self, name: str, base: Path) -> Path | None:
         for folder in [base.parent, *self.include_path]:
             cand = folder / name
-            if cand.is_file():
-                return cand
+            try:
+                if cand.is_file():
+                    return cand
+            except (OSError, ValueError):     # a name the file system cannot hold: not there
+                continue
         return None
 
     def _collect_subtrees(self, doc: LDict, path: Path, chain: list[Path]) -> None:
@@ -671,10 +674,14 @@ class TaskFile:
         if not isinstance(rig, str):
             return None
         path = self.path.parent / rig
-        if not path.is_file():
-            raise InvalidFile([Diagnostic(mark_of(doc, "rig"), f"rig file {rig!r} not found (resolved to "
-                                          f"{path.resolve()}; a task's rig: is relative to the task file's folder)",
-                                          hint="pass --rig FILE, or fix the path in the task")])
+        try:
+            found = path.is_file()
+        except (OSError, ValueError):         # a name the file system cannot hold (too long, NUL)
+            found = False
+        if not found:
+            raise InvalidFile([Diagnostic(mark_of(doc, "rig"), f"rig file {rig[:200]!r} not found (resolved to "
+                                          f"{str(path.absolute())[:300]}; a task's rig: is relative to the task "
+                                          "file's folder)", hint="pass --rig FILE, or fix the path in the task")])
         return path
 
 
