@@ -1,4 +1,4 @@
-"""`uibvs` command line: run, replay, validate, show, plugins, schema, report, study.
+"""`uibvs` command line: run, replay, detect, validate, show, plugins, schema, report, study.
 
 Exit codes: 0 success, 1 task failed, 2 invalid input, 130 interrupted (robot stopped, records kept).
 """
@@ -6,15 +6,22 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
+import numpy as np
+
 from . import __version__
-from .registry import KINDS, STUDIES, PluginError, Registry, default_registry
-from .rig import load_rig, parse_overrides
-from .runner import EXIT_INVALID, EXIT_OK, run_task
+from .dryrun import describe_envelope, moves_real_hardware
+from .interfaces import Detection, Frame, RigContext, WallClock, detect_all
+from .record import new_run_dir
+from .registry import KINDS, STUDIES, PluginError, Registry, default_registry, did_you_mean
+from .rig import build_rig, load_rig, parse_overrides
+from .runner import EXIT_INTERRUPTED, EXIT_INVALID, EXIT_OK, first_motion, run_task
 from .tree.build import render_dot, render_text
 from .tree.schema import plugins_markdown, task_schema
 from .tree.source import Diagnostic, InvalidFile
@@ -75,14 +82,70 @@ def cmd_run(args) -> int:
         print("task parameters from the rig: " + ", ".join(f"{k}={v}" for k, v in task.params_from_rig.items()),
               file=sys.stderr)
     try:
+        if args.dry_run:
+            print("dry run: the robot reports where it is and is sent no motion; every command is logged",
+                  file=sys.stderr)
+        elif moves_real_hardware(rig, reg):
+            refused = _confirm_first_motion(args, task, rig, reg)
+            if refused is not None:
+                return refused
         result = run_task(task, rig, reg, out=args.out, seed=args.seed,
                           progress=None if args.quiet else sys.stderr, max_ticks=args.max_ticks,
                           command_line=["uibvs"] + args.argv, save_frames=args.save_frames,
-                          record=args.record)
+                          record=args.record, dry_run=args.dry_run)
     except InvalidFile as exc:
         _print_diags(exc.diagnostics)
         return EXIT_INVALID
     return _finished(result)
+
+
+def first_motion_prompt(rig, preview) -> str:
+    """What `uibvs run` shows before a hardware robot's first motion: the envelope, and the first
+    command the task gives when run dry up to it (`runner.first_motion`)."""
+    lines = [f"rig {rig.name}: robot plugin {rig.robot.plugin!r} moves real hardware.",
+             "safety envelope (every command is clipped to it or refused):"]
+    lines += [f"  {line}" for line in describe_envelope(preview.envelope, preview.units)]
+    if preview.motion is not None:
+        lines += [f"first planned motion, as the envelope passes it on (the task run dry up to its first "
+                  f"command; nothing was sent): tick {preview.tick}, leaf {preview.leaf!r}:",
+                  f"  {preview.motion}",
+                  "the run starts again from the beginning: its first command is this one unless what "
+                  "the cameras see changes."]
+    else:
+        lines.append(f"no motion planned: run dry, the task ended after {preview.tick} ticks without "
+                     f"commanding any ({preview.ended})")
+    return "\n".join(lines) + "\nStart the run and move the robot? [y/N] "
+
+
+def _confirm_first_motion(args, task, rig, reg) -> int | None:
+    """Ask before a hardware robot's first motion; None to go on, else the exit code. Without a
+    terminal to ask on, refuse unless --yes: an unattended first motion is what --yes is for."""
+    if args.yes:
+        print(f"rig {rig.name}: robot plugin {rig.robot.plugin!r} moves real hardware; --yes: "
+              "starting without asking", file=sys.stderr)
+        return None
+    if not sys.stdin.isatty():
+        _print_diags([Diagnostic(None, f"rig {rig.name}: robot plugin {rig.robot.plugin!r} moves real "
+                                       "hardware, and uibvs run asks before its first motion, but stdin "
+                                       "is not a terminal; nothing was moved",
+                                 hint="pass --yes to start without asking, or --dry-run to see the "
+                                      "commands without moving")])
+        return EXIT_INVALID
+    print("finding the first motion: running the task dry (nothing moves) ...", file=sys.stderr)
+    preview = first_motion(task, rig, reg, seed=args.seed)
+    if preview.status == "interrupted":          # Ctrl-C while it ran: the robot was stopped
+        return EXIT_INTERRUPTED
+    try:
+        answer = input(first_motion_prompt(rig, preview))
+    except EOFError:
+        answer = ""
+    except KeyboardInterrupt:
+        print(file=sys.stderr)
+        return EXIT_INTERRUPTED
+    if answer.strip().lower() not in ("y", "yes"):
+        print("not confirmed: the run did not start; nothing was moved", file=sys.stderr)
+        return EXIT_INVALID
+    return None
 
 
 def _finished(result) -> int:
@@ -118,6 +181,215 @@ def cmd_replay(args) -> int:
         _print_diags(exc.diagnostics)
         return EXIT_INVALID
     return _finished(result)
+
+
+def _roles(option: str, asked: list[str] | None, bound, rig) -> list[str]:
+    """The rig roles asked for with --camera / --detector (default: all the rig binds, in file
+    order); InvalidFile naming a role the rig does not bind."""
+    for name in asked or []:
+        if name not in bound:
+            hint = did_you_mean(name, bound)
+            raise InvalidFile([Diagnostic(None, f"--{option} {name}: rig {rig.name} has no {option} {name!r}",
+                                          hint=(f"did you mean {hint!r}? " if hint else "")
+                                          + f"its {option}s: {', '.join(bound) or 'none'}")])
+    return list(dict.fromkeys(asked)) if asked else list(bound)
+
+
+def _read_image(path: Path):
+    """An image file as RGB uint8 (what cameras hand out), or InvalidFile saying why not."""
+    import cv2
+    if not path.is_file():
+        raise InvalidFile([Diagnostic(None, f"--image {path}: no such file")])
+    bgr = cv2.imread(str(path), cv2.IMREAD_COLOR)
+    if bgr is None:
+        raise InvalidFile([Diagnostic(None, f"--image {path}: not an image OpenCV can read",
+                                      hint="give a PNG or JPEG file")])
+    return cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
+
+
+def _image_frames(args, rig) -> list[tuple[int, str, Frame, str | None]]:
+    """--image files as frames: all of one camera (the one named, else the rig's first), or one
+    per named camera, in order."""
+    cams = _roles("camera", args.camera, list(rig.cameras), rig)
+    if args.camera is None:
+        cams = cams[:1]
+    if len(cams) != 1 and len(cams) != len(args.image):
+        raise InvalidFile([Diagnostic(None, f"--image: {len(args.image)} files for {len(cams)} cameras "
+                                            f"({', '.join(cams)})",
+                                      hint="give one --image per --camera, in order, or one --camera "
+                                           "for all the images")])
+    frames, seen = [], {}
+    for i, name in enumerate(args.image):
+        cam = cams[0] if len(cams) == 1 else cams[i]
+        index = seen[cam] = seen.get(cam, -1) + 1
+        frames.append((index, cam, Frame(cam, index, float(index), image=_read_image(Path(name))), name))
+    return frames
+
+
+def _detect_devices(rig, reg: Registry, cameras: list[str], detectors: list[str], live: bool):
+    """(cameras, detectors, clock, devices to close) for `uibvs detect`. A simulated rig is built
+    whole when it grabs live: its robot plugin makes the world its cameras show. Otherwise only
+    the cameras asked for (live) and the detectors are built — never a hardware robot, so a
+    camera is brought up without the robot's controller."""
+    if live and not moves_real_hardware(rig, reg):
+        built, _ = build_rig(rig, reg, seed=0)
+        return ({c: built.cameras[c] for c in cameras}, {d: built.detectors[d] for d in detectors},
+                built.clock, [*built.cameras.values(), built.robot])
+    context = RigContext(seed=0, clock=WallClock(1.0 / rig.frame_rate_hz))
+    context.shared["frame_rate_hz"] = rig.frame_rate_hz
+    made: list = []
+
+    def make(b):
+        context.role = b.role
+        try:
+            made.append(reg.get(b.kind, b.plugin).factory(b.params, context))
+        except Exception as exc:
+            for dev in made:
+                _close(dev)
+            raise InvalidFile([Diagnostic(b.mark, f"{b.role}: plugin {b.plugin!r} failed to start: "
+                                                  f"{type(exc).__name__}: {exc}")]) from exc
+        return made[-1]
+    cams = {c: make(rig.cameras[c]) for c in cameras} if live else {}
+    dets = {d: make(rig.detectors[d]) for d in detectors}
+    return cams, dets, context.clock, list(cams.values())
+
+
+def _close(device) -> None:
+    close = getattr(device, "close", None)
+    if callable(close):
+        try:
+            close()
+        except Exception:
+            pass
+
+
+def _detection_entry(cam: str, index: int, image: str | None, role: str, plugin: str, det: Detection,
+                     ms: float) -> dict:
+    found = bool(det.found and det.points is not None)
+    angle = None if det.angle is None else float(det.angle)
+    return {"camera": cam, "frame": index, "image": image, "detector": role, "plugin": plugin,
+            "found": found, "reason": "" if found else (det.reason or "not found"),
+            "points": np.atleast_2d(np.asarray(det.points, float)).tolist() if found else None,
+            "angle": angle, "angle_deg": None if angle is None else math.degrees(angle),
+            "confidence": float(det.confidence), "ms": round(ms, 3)}
+
+
+def _table(headers: list[str], rows: list[list[str]]) -> str:
+    widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(headers)]
+    fmt = "  ".join(f"{{:<{w}}}" for w in widths)
+    return "\n".join(fmt.format(*r).rstrip() for r in [headers, ["-" * w for w in widths], *rows])
+
+
+def _detections_table(entries: list[dict]) -> str:
+    rows = []
+    for e in entries:
+        pts = " ".join(f"({u:.1f}, {v:.1f})" for u, v in e["points"]) if e["found"] else ""
+        reason = e["reason"] if len(e["reason"]) <= 70 else e["reason"][:67] + "..."
+        rows.append([e["camera"], str(e["frame"]), e["detector"], "found" if e["found"] else "not found",
+                     pts, "" if e["angle_deg"] is None else f"{e['angle_deg']:.2f}",
+                     f"{e['confidence']:.2f}" if e["found"] else "", f"{e['ms']:.3g}", reason])
+    return _table(["camera", "frame", "detector", "found", "points (px)", "angle (deg)", "confidence", "ms",
+                   "reason"], rows)
+
+
+def _spread(entries: list[dict]) -> list[dict]:
+    """Per camera and detector over several frames: how often found, how much its points moved
+    (the largest standard deviation of a point coordinate, px: the noise a servo tolerance must
+    exceed) and the median time."""
+    out = []
+    for key in dict.fromkeys((e["camera"], e["detector"]) for e in entries):
+        group = [e for e in entries if (e["camera"], e["detector"]) == key]
+        pts = [e["points"] for e in group if e["found"]]
+        same = pts and all(len(p) == len(pts[0]) for p in pts)
+        std = float(np.max(np.std(np.array(pts, float), axis=0))) if same and len(pts) > 1 else None
+        out.append({"camera": key[0], "detector": key[1], "frames": len(group), "found": len(pts),
+                    "point_std_px": std, "ms_median": float(np.median([e["ms"] for e in group]))})
+    return out
+
+
+def _grab(rig, cams: dict, clock, n: int) -> list[tuple[int, str, Frame, str | None]]:
+    """n frames of each camera, a frame period apart (the wall clock waits, a simulation steps)."""
+    frames = []
+    for index in range(n):
+        if index:
+            clock.wait_next()
+        for name, camera in cams.items():
+            try:
+                frames.append((index, name, camera.grab(), None))
+            except Exception as exc:           # a lost or broken camera: what bring-up is for
+                raise InvalidFile([Diagnostic(rig.cameras[name].mark, f"camera {name}: grab failed: "
+                                              f"{type(exc).__name__}: {exc}")]) from exc
+    return frames
+
+
+def _detect_frames(rig, dets: dict, frames, out: Path) -> tuple[list[dict], list[dict]]:
+    """Every detector on every frame, timed, each frame drawn with its detections into `out`:
+    (one entry per detection, one per frame)."""
+    from .record.frames import save_frames            # cv2 only when detecting
+    entries, images = [], []
+    for index, cam, frame, image in frames:
+        found = {}
+        for role, detector in dets.items():
+            t0 = time.perf_counter()
+            try:
+                det = detect_all(detector, [frame])[0]
+            except Exception as exc:             # a detector that crashes is reported, not fatal
+                det = Detection.not_found(f"{type(exc).__name__}: {exc}")
+            entries.append(_detection_entry(cam, index, image, role, rig.detectors[role].plugin, det,
+                                            (time.perf_counter() - t0) * 1e3))
+            found[role] = det
+        drawn = save_frames(out, f"{index:03d}", {cam: frame}, {cam: found})
+        images.append({"camera": cam, "frame": index, "image": image, "annotated": drawn[0].name if drawn else None})
+    return entries, images
+
+
+def cmd_detect(args) -> int:
+    """Bring-up: run the rig's detectors on its cameras' frames (or image files) and show what each
+    finds, with annotated images and detections.json; the robot is never commanded."""
+    reg = default_registry()
+    _registry_problems(reg)
+    live = not args.image
+    devices: list = []
+    try:
+        rig = load_rig(Path(args.rig), reg)
+        if args.image and args.frames is not None:
+            raise InvalidFile([Diagnostic(None, "--frames is for --live: with --image each file is a frame")])
+        out = Path(args.out) if args.out else None
+        if out is not None and out.exists() and not out.is_dir():
+            raise InvalidFile([Diagnostic(None, f"--out {out}: exists and is not a folder")])
+        detectors = _roles("detector", args.detector, list(rig.detectors), rig)
+        frames = [] if live else _image_frames(args, rig)
+        cameras = _roles("camera", args.camera, list(rig.cameras), rig) if live else []
+        cams, dets, clock, devices = _detect_devices(rig, reg, cameras, detectors, live)
+        if live:
+            frames = _grab(rig, cams, clock, args.frames or 1)
+    except InvalidFile as exc:
+        _print_diags(exc.diagnostics)
+        for dev in devices:
+            _close(dev)
+        return EXIT_INVALID
+    try:
+        out = out or new_run_dir(Path("runs"), f"detect-{rig.name}")
+        out.mkdir(parents=True, exist_ok=True)
+        entries, images = _detect_frames(rig, dets, frames, out)
+    finally:
+        for dev in devices:
+            _close(dev)
+    print(_detections_table(entries))
+    report = {"rig": rig.name, "rig_file": str(rig.file) if rig.file else None,
+              "source": "live" if live else "images", "frames": images, "detections": entries}
+    if len(images) > len({i["camera"] for i in images}):       # several frames of a camera
+        report["over_frames"] = spread = _spread(entries)
+        print(f"\nover {max(s['frames'] for s in spread)} frames:")
+        print(_table(["camera", "detector", "found", "point std (px)", "median ms"],
+                     [[s["camera"], s["detector"], f"{s['found']}/{s['frames']}",
+                       "" if s["point_std_px"] is None else f"{s['point_std_px']:.3f}",
+                       f"{s['ms_median']:.3g}"] for s in spread]))
+    (out / "detections.json").write_text(json.dumps(report, indent=2) + "\n")
+    drawn = [i for i in images if i["annotated"]]
+    print(f"\nannotated images: {len(drawn)} in {out}" + ("" if drawn else " (no camera gave pixels)"))
+    print(f"detections: {out / 'detections.json'}")
+    return EXIT_OK
 
 
 def cmd_validate(args) -> int:
@@ -325,6 +597,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--record", action="store_true",
                    help="record every frame grabbed (lossless) and the robot's state per tick in "
                         "RUN/recording/, for uibvs replay")
+    p.add_argument("--dry-run", action="store_true",
+                   help="the robot reports its real state but is sent no motion: every command is a "
+                        "DRY-RUN event in RUN/events.jsonl (stop is sent: stopping is always safe)")
+    p.add_argument("--yes", action="store_true",
+                   help="on a robot that moves real hardware, start without showing the first motion "
+                        "and asking (needed when stdin is not a terminal)")
     include_opt(p)
     p.set_defaults(fn=cmd_run)
 
@@ -339,6 +617,27 @@ def build_parser() -> argparse.ArgumentParser:
                    help="stop after N ticks (default: every recorded tick)")
     p.add_argument("--quiet", action="store_true", help="no live progress line")
     p.set_defaults(fn=cmd_replay)
+
+    p = sub.add_parser("detect", help="run a rig's detectors on its cameras' frames or on image files (bring-up)",
+                       description="uibvs detect RIG runs each detector of RIG on a frame of each camera "
+                                   "(grabbed live, or --image files), writes annotated images and "
+                                   "detections.json to --out and prints what each found; the robot is "
+                                   "never commanded (a hardware robot is not even connected)")
+    p.add_argument("rig", metavar="RIG", help="rig file")
+    p.add_argument("--camera", nargs="+", action="extend", metavar="NAME",
+                   help="camera roles to use (default: every camera; with --image, the rig's first)")
+    p.add_argument("--detector", nargs="+", action="extend", metavar="ROLE",
+                   help="detector roles to run (default: every detector of the rig)")
+    src = p.add_mutually_exclusive_group()
+    src.add_argument("--image", nargs="+", action="extend", metavar="FILE",
+                     help="image files (PNG, JPEG) as the frames: all of one camera, or one per --camera")
+    src.add_argument("--live", action="store_true",
+                     help="grab from the rig's cameras (the default; a simulated rig builds its world)")
+    p.add_argument("--out", metavar="DIR", help="folder for the annotated images and detections.json "
+                                                "(default: runs/detect-<rig>-<date>-<time>/)")
+    p.add_argument("--frames", type=_whole_number(1), default=None, metavar="N",
+                   help="frames per camera with --live (default 1); several show each point's spread")
+    p.set_defaults(fn=cmd_detect)
 
     p = sub.add_parser("validate", help="check task files (and their rig's roles) without moving")
     p.add_argument("tasks", nargs="+")

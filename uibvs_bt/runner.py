@@ -4,13 +4,16 @@ The loop never blocks inside a leaf; it paces itself on the rig's clock (a simul
 advances the simulated world instead of sleeping). Ctrl-C (SIGINT) halts the tree — every
 running leaf stops the robot — and the run folder is still written. With `record` (--record) a run
 also keeps every frame it grabbed and the robot's state each tick, which `uibvs_bt.replay` runs
-the task on again.
+the task on again. With `dry_run` (--dry-run) the robot reports its real state and sends no motion
+(`uibvs_bt.dryrun`); `first_motion` runs a task dry up to its first command, to show it before a
+run on hardware.
 """
 from __future__ import annotations
 
 import secrets
 import signal
 import sys
+import tempfile
 import threading
 import time
 from dataclasses import dataclass, field
@@ -21,6 +24,7 @@ import numpy as np
 from py_trees.common import Status
 
 from . import __version__
+from .dryrun import DryRunRobot, dry_run_robot
 from .interfaces import RobotFault
 from .record import RunRecorder, new_run_dir
 from .record.frames import KeyFrames
@@ -28,7 +32,7 @@ from .record.layout import KEYFRAMES_DIR, RECORDING_DIR
 from .record.recording import RecordingWriter, robot_state
 from .registry import Registry
 from .rig import RigSpec, build_rig
-from .safety import EnvelopeRefusal
+from .safety import Envelope, EnvelopeRefusal
 from .tree.build import build_tree
 from .tree.context import RunContext
 from .tree.spec import TaskSpec
@@ -153,13 +157,17 @@ class TaskRun:
     def __init__(self, task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | str | None,
                  seed: int | None, progress: TextIO | None, max_ticks: int | None,
                  command_line: list[str] | None, run_dir: Path | None, on_tick, save_frames: bool,
-                 on_rig=None, plots: bool = True, record: bool = False):
+                 on_rig=None, plots: bool = True, record: bool = False, dry_run: bool = False):
         self.plots = plots
         seed_source = "given" if seed is not None else "drawn"
         self.seed = int(seed) if seed is not None else draw_seed()
         self.rig = self.build_rig(rig_spec, registry)
         if on_rig is not None:
             on_rig(self.rig)             # e.g. a study wrapping cameras, detectors or the robot
+        # --dry-run: right below the guard, so what it logs is what the guard would have sent
+        self.dry: DryRunRobot | None = dry_run_robot(self.rig.robot) if dry_run else None
+        if self.dry is not None:
+            self.rig.robot = self.dry
         self.robot = robot = self.rig.robot
         self.run_dir = Path(run_dir) if run_dir else new_run_dir(Path(out or "runs"), task.name)
         self.recorder = RunRecorder(self.run_dir, robot.coordinate_names, robot.coordinate_units)
@@ -168,12 +176,14 @@ class TaskRun:
                                     "command_line": command_line or sys.argv,
                                     "uibvs_bt": __version__, "task_file": str(task.file),
                                     "rig_file": str(rig_spec.file) if rig_spec.file else None,
-                                    **self.extra_meta()})
+                                    **({"dry_run": True} if dry_run else {}), **self.extra_meta()})
         truth = self.rig.ground_truth()
         if truth:
             self.recorder.set_ground_truth(truth)
         self.ctx = RunContext(self.rig, store=self.recorder.store, event=self.recorder.event,
                               outcome=self.recorder.servo_outcome)
+        if self.dry is not None:
+            self.dry.event = lambda status, message: self.ctx.event("dry-run", status, message)
         self.root = build_tree(task, registry, self.ctx)
         self.nodes = list(self.root.iterate())
         self._last_status = {id(n): Status.INVALID for n in self.nodes}
@@ -200,6 +210,13 @@ class TaskRun:
     def extra_summary(self) -> dict:
         """More for result.yaml's summary (a replay: the commands its robot took and did not send)."""
         return {}
+
+    def dry_run_reason(self, reason: str) -> str:
+        """A dry run's reason says so first: its outcome is what the tree did on a robot that
+        never moved (a probe that sees nothing change fails), not what it would do on the rig."""
+        n = self.dry.counts["commands"] + self.dry.counts["spins"]
+        head = f"dry run: no motion sent ({n} motion command{'' if n == 1 else 's'} logged as DRY-RUN events)"
+        return f"{head}; {reason}" if reason else head
 
     def budget_reason(self) -> str:
         """Why the run stopped when --max-ticks ran out."""
@@ -388,6 +405,9 @@ class TaskRun:
             summary = {"ticks": self.tick, "sim_time_s": float(self.rig.clock.now())}
             summary.update(self.timing())
             summary.update(self.extra_summary())
+            if self.dry is not None:
+                summary["dry_run"] = dict(self.dry.counts)
+                reason = self.dry_run_reason(reason)
             self.close_devices()
             if self.recording is not None:
                 self.recording.close()
@@ -402,7 +422,7 @@ def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | 
              seed: int | None = None, progress: TextIO | None = sys.stderr,
              max_ticks: int | None = None, command_line: list[str] | None = None,
              run_dir: Path | None = None, on_tick=None, save_frames: bool = False,
-             on_rig=None, plots: bool = True, record: bool = False) -> RunResult:
+             on_rig=None, plots: bool = True, record: bool = False, dry_run: bool = False) -> RunResult:
     """Run a validated task on a rig and write the run folder (under `out`, default ./runs).
 
     With no `seed` one is drawn (`draw_seed`); either way it is recorded in meta.yaml and
@@ -414,6 +434,58 @@ def run_task(task: TaskSpec, rig_spec: RigSpec, registry: Registry, out: Path | 
     envelope then wraps whatever robot it left. `plots=False` skips the plots (`uibvs report
     --plots` makes them later), for studies that run many short runs. `record` writes every frame
     grabbed and the robot's state per tick to RUN/recording/, for `uibvs replay`
-    (`uibvs_bt.record.recording`)."""
+    (`uibvs_bt.record.recording`). `dry_run` puts a `uibvs_bt.dryrun.DryRunRobot` below the guard:
+    the robot reports its real state, every motion command is an event (`DRY-RUN`) instead of a
+    motion, result.yaml's summary counts them (`dry_run:`) and the reason starts `dry run:`."""
     return TaskRun(task, rig_spec, registry, out, seed, progress, max_ticks, command_line, run_dir,
-                   on_tick, save_frames, on_rig, plots, record).run()
+                   on_tick, save_frames, on_rig, plots, record, dry_run).run()
+
+
+FIRST_MOTION_TICKS = 900        # how long `first_motion` looks: 30 s at 30 Hz
+
+
+@dataclass
+class FirstMotion:
+    """The first motion a task commands on a rig, found by running it dry (`first_motion`)."""
+
+    units: tuple[str, ...]          # the robot's coordinate units (the axis names are the envelope's)
+    envelope: Envelope
+    motion: str | None              # "command x=… (Δ from now …)" or "spin the tool at …"; None: none
+    target: np.ndarray | None       # the first command's target (what the guard passed on)
+    tick: int                       # the tick that gave it (or the dry run's last tick)
+    leaf: str                       # the leaf active then
+    status: str                     # how the dry run ended (succeeded when it found one)
+    ended: str                      # why it ended without a motion ("" when it found one)
+
+
+class _FirstMotionRun(TaskRun):
+    """A dry run that ends with the tick in which the tree gave its first motion command."""
+
+    def _step(self, tick: int) -> tuple[str, str] | None:
+        ended = super()._step(tick)
+        if ended is None and self.dry.first is not None:
+            self.stop_robot("first motion command found")
+            return "succeeded", ""
+        return ended
+
+
+def first_motion(task: TaskSpec, rig_spec: RigSpec, registry: Registry, seed: int | None = None,
+                 max_ticks: int = FIRST_MOTION_TICKS) -> FirstMotion:
+    """Run `task` dry on a fresh build of the rig until the tree's first motion command (at most
+    `max_ticks` ticks), in a scratch run folder that is then deleted; nothing moves (`dry_run`).
+
+    This is what `uibvs run` shows before the first motion of a robot that moves hardware. The
+    run itself then builds the rig again and starts from the beginning, so its first command is
+    this one up to what the cameras see in between (a probe's first pose depends only on where the
+    robot is; a servo's first step on the features too). Asking at the first command inside the
+    run instead would hold the tick loop on a person: the wall clock, the stale-frame watchdog and
+    the live cameras would go on without it."""
+    with tempfile.TemporaryDirectory(prefix="uibvs-first-motion-") as scratch:
+        run = _FirstMotionRun(task, rig_spec, registry, scratch, seed, None, max_ticks, None, None, None,
+                              False, plots=False, dry_run=True)
+        result = run.run()
+    dry = run.dry
+    found = dry.first is not None and result.status == "succeeded"
+    return FirstMotion(dry.coordinate_units, run.ctx.robot.envelope, dry.first,
+                       dry.first_target, result.ticks, run.ctx.telemetry.leaf, result.status,
+                       "" if found else result.reason)
