@@ -24,9 +24,11 @@ def frame_image(frame: Frame, name: str) -> np.ndarray | str:
 
 class _Cache:
     """The last few fits per image, so that e.g. `screwdriver_tip` and `shaft_axis` on the same
-    frame fit once. Holds the image itself, so an entry can never match another array."""
+    frame fit once. Holds the image itself, so an entry can never match another array. Room for a
+    tick of both cameras: per image the HSV image, the screwdriver, the screw heads and three
+    screws."""
 
-    def __init__(self, size: int = 8):
+    def __init__(self, size: int = 16):
         self.size = size
         self.entries: list[tuple[np.ndarray, object, object]] = []
 

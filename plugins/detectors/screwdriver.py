@@ -14,7 +14,7 @@ from uibvs_bt.interfaces import Detection, Frame, RigContext, validate_params
 
 from ..geometry.chords import lateral, line_exit, proj, run_end, sec_scale, sections
 from ..geometry.lines import robust_line
-from ..geometry.masks import components_with_centroids, grey_mask, hsv_box
+from ..geometry.masks import bbox, components_with_centroids, grey_mask, hsv_box
 from .common import BAND_HSV, check_hsv_pair, FIT_CONFIDENCE_PX, HSV
 from .fit_cache import CACHE, cached_hsv, frame_image
 
@@ -227,14 +227,20 @@ class _Band:
 
 def _find_band(band: np.ndarray, cfg: ToolConfig, W: int, H: int) -> _Band | str:
     """The largest marker-band patch, or why it cannot seed the axis."""
-    labels, stats, _ = components_with_centroids(band)
-    if len(stats) == 0:
+    box = bbox(band)                         # label the box around the band pixels, not the image
+    if box is None:
         return f"no marker-band pixels (HSV {tuple(cfg.band_hsv[0])}–{tuple(cfg.band_hsv[1])}) in the image"
+    labels, stats, _ = components_with_centroids(band[box])
     if stats[0, 5] < cfg.min_band_area_px:
         return f"largest marker-band patch has {int(stats[0, 5])} px < min_band_area_px={cfg.min_band_area_px}"
-    band_main = labels == stats[0, 0]
-    vs, us = np.nonzero(band_main)
-    pts = np.column_stack([us, vs]).astype(float)
+    oy, ox = box[0].start, box[1].start
+    stats[:, 1] += ox
+    stats[:, 2] += oy
+    main = labels == stats[0, 0]
+    band_main = np.zeros_like(band)
+    band_main[box] = main
+    vs, us = np.nonzero(main)
+    pts = np.column_stack([us + ox, vs + oy]).astype(float)
     c = pts.mean(axis=0)
     evals, evecs = np.linalg.eigh(np.cov((pts - c).T))
     if evals[0] <= 0 or evals[1] / evals[0] < 2.0:
@@ -447,11 +453,22 @@ def _fit_tip(tool: np.ndarray, p0: np.ndarray, t: np.ndarray, s_end: float, half
     else:
         k_grid = k_prior * np.linspace(1.0 - k_tol, 1.0 + k_tol, max(1, int(round(k_tol / 0.01))) * 2 + 1)
     r0 = point_ratio * w
+    k_lo, k_hi = k_grid.min(), k_grid.max()
 
     def mismatches(s_grid):
-        ds = s_grid[:, None, None] - s[None, None, :]
-        inside = (ds >= 0) & (lat[None, None, :] <= np.minimum(tmax, k_grid[None, :, None] * ds + r0))
-        return (inside != obs[None, None, :]).sum(axis=2)
+        """(s_tip, k) grid of the numbers of pixels the taper classifies unlike the image. The
+        model is monotonic in s_tip and k (also as rounded), so the pixels it classifies alike at
+        both corners of the grid are alike everywhere and only add a constant; the 3-D comparison
+        runs on the others, the few near the flanks' and the point's edges. (All pixels have
+        lat ≤ tmax, so the min(tmax, ...) of the model never decides.)"""
+        ds_lo, ds_hi = s_grid.min() - s, s_grid.max() - s
+        always_out = (ds_hi < 0) | (k_hi * ds_hi + r0 < lat)
+        always_in = (ds_lo >= 0) & (k_lo * ds_lo + r0 >= lat)
+        some = ~(always_out | always_in)
+        const = np.count_nonzero(always_in & ~obs) + np.count_nonzero(always_out & obs)
+        ds = s_grid[:, None, None] - s[some][None, None, :]
+        inside = (ds >= 0) & (lat[some][None, None, :] <= k_grid[None, :, None] * ds + r0)
+        return (inside != obs[some][None, None, :]).sum(axis=2) + const
 
     lo_s, hi_s = s_end - 2.0, s_end + 2.5
     coarse = np.arange(lo_s, hi_s + 1e-9, 0.2)          # coarse to fine: the misfit is piecewise constant

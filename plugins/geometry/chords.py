@@ -36,11 +36,11 @@ def sections(mask: np.ndarray, band: np.ndarray, p0, a, s_lo: float, s_hi: float
     line p0 + s·a for s in [s_lo, s_hi], ordered by s."""
     p0, a = np.asarray(p0, float), np.asarray(a, float)
     by_rows = abs(a[1]) >= abs(a[0])
+    Hm, Wm = mask.shape
     if by_rows:
-        m, bd, x0, y0, ax, ay = mask, band, p0[0], p0[1], a[0], a[1]
+        x0, y0, ax, ay, H, W = p0[0], p0[1], a[0], a[1], Hm, Wm
     else:
-        m, bd, x0, y0, ax, ay = mask.T, band.T, p0[1], p0[0], a[1], a[0]
-    H, W = m.shape
+        x0, y0, ax, ay, H, W = p0[1], p0[0], a[1], a[0], Wm, Hm
     ya, yb = sorted((y0 + s_lo * ay, y0 + s_hi * ay))
     ys = np.arange(max(0, math.ceil(ya)), min(H - 1, math.floor(yb)) + 1)
     s = (ys - y0) / ay
@@ -48,11 +48,17 @@ def sections(mask: np.ndarray, band: np.ndarray, p0, a, s_lo: float, s_hi: float
     j0 = np.rint(xs).astype(int)
     n, L = len(ys), 2 * half_search + 1
     cols = j0[:, None] + np.arange(-half_search, half_search + 1)[None, :]
-    inside = (cols >= 0) & (cols < W)
-    cc = np.clip(cols, 0, W - 1)
-    win = m[ys[:, None], cc] & inside
-    bwin = bd[ys[:, None], cc] & inside
-    idx = np.arange(L)[None, :]
+    # the windows' pixels, gathered by flat index (both masks the same way); `inside` only where a
+    # window leaves the image
+    inside = None if n == 0 or (cols.min() >= 0 and cols.max() < W) else (cols >= 0) & (cols < W)
+    cc = cols if inside is None else np.clip(cols, 0, W - 1)
+    flat = ys[:, None] * Wm + cc if by_rows else cc * Wm + ys[:, None]
+    win = np.ascontiguousarray(mask).ravel().take(flat)
+    bwin = np.ascontiguousarray(band).ravel().take(flat)
+    if inside is not None:
+        win &= inside
+        bwin &= inside
+    idx = np.arange(L, dtype=np.int16)[None, :]       # (small integers: less memory to stream)
     k0 = half_search
     start = np.full(n, -1)
     for k in (k0 + 1, k0 - 1, k0):                   # the crossing pixel first, then its neighbours
@@ -60,21 +66,23 @@ def sections(mask: np.ndarray, band: np.ndarray, p0, a, s_lo: float, s_hi: float
     found = start >= 0
     st = np.maximum(start, 0)[:, None]
     holes = ~win
-    left = np.where(holes & (idx < st), idx, -1).max(axis=1)
-    right = np.where(holes & (idx > st), idx, L).min(axis=1)
+    left = np.where(holes & (idx < st), idx, np.int16(-1)).max(axis=1)
+    right = np.where(holes & (idx > st), idx, np.int16(L)).min(axis=1)
     first, last = left + 1, right - 1
-    # open: the run reached the window's end or the image border (its ends are not the object's)
-    opened = (left < 0) | (right >= L) | ~inside[np.arange(n), np.clip(first, 0, L - 1)] | \
-        ~inside[np.arange(n), np.clip(last, 0, L - 1)]
-    csum = np.concatenate([np.zeros((n, 1), int), np.cumsum(bwin, axis=1)], axis=1)
-    in_band = (csum[np.arange(n), np.clip(last + 1, 0, L)] - csum[np.arange(n), np.clip(first, 0, L)]) > 0
+    # open: the run reached the window's end (its ends are not the object's). NB a run cut by the
+    # image border is not flagged (never was, despite `Sections`' docstring): the outside counts
+    # as a hole, so the run's end pixels are always inside
+    opened = found & ((left < 0) | (right >= L))
+    # band pixels in the run: looked for only in the rows whose window holds any
+    in_band = np.zeros(n, bool)
+    rb = np.flatnonzero(bwin.any(axis=1) & found)
+    if len(rb):
+        in_band[rb] = (bwin[rb] & (idx >= first[rb, None]) & (idx <= last[rb, None])).any(axis=1)
     c = (j0 - half_search) + 0.5 * (first + last)
     mid = np.column_stack([c, ys.astype(float)])
     chord = (last - first + 1).astype(float)
     mid[~found] = np.nan
     chord[~found] = 0.0
-    in_band &= found
-    opened &= found
     if not by_rows:
         mid = mid[:, ::-1].copy()
     order = np.argsort(s)

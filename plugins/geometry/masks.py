@@ -149,3 +149,16 @@ def components_with_centroids(mask: np.ndarray, min_area: int = 1) -> tuple[np.n
     rows, cents = rows[keep], cents[keep]
     order = np.argsort(-rows[:, 5], kind="stable")
     return labels, rows[order], cents[order]
+
+
+def bbox(mask: np.ndarray, margin: int = 0) -> tuple[slice, slice] | None:
+    """Slices (rows, columns) of the box around a boolean mask's pixels grown by `margin` (clipped
+    to the image), or None when it has none. The box's first row and column are even, so that
+    OpenCV's labelling (2x2 blocks) numbers the patches in it in the same order as on the whole
+    image: `components_with_centroids` of the box = those of the image, shifted."""
+    x, y, w, h = cv2.boundingRect(np.ascontiguousarray(mask).view(np.uint8))
+    if w == 0:
+        return None
+    H, W = mask.shape
+    x0, y0 = max(0, x - margin) & ~1, max(0, y - margin) & ~1
+    return slice(y0, min(H, y + h + margin)), slice(x0, min(W, x + w + margin))
