@@ -5,6 +5,7 @@ targets, and one task run end to end through a rig (registered here by hand, as 
 would: pyproject.toml is not edited by this change)."""
 from __future__ import annotations
 
+import json
 import math
 import signal
 import socket
@@ -31,7 +32,7 @@ FAST = dict(speed_counts_s=20000, accel_counts_s2=204800, reply_timeout_s=0.5, s
 @pytest.fixture(autouse=True)
 def _bounded(request):
     """No test here runs longer than a few seconds, whatever a socket does (SIGALRM)."""
-    bound = 40 if "end_to_end" in request.node.name else 10
+    bound = 40 if "end_to_end" in request.node.name or "mid_run" in request.node.name else 10
 
     def expired(signum, frame):
         raise TimeoutError(f"{request.node.name} ran longer than {bound} s")
@@ -345,3 +346,37 @@ def test_a_task_runs_end_to_end_on_the_emulated_controller(tmp_path):
     assert err_mm < 2 * span_mm, (err_mm, span_mm)      # within what 0.5 px per camera spans there
     assert stored["units"] == {"x": "counts", "y": "counts", "z": "counts"}
     assert restarts > 0, "the servo retargeted a moving axis at least once (stop, then PA/BG)"
+
+
+@pytest.mark.parametrize("fault", ["lost connection", "controller error"])
+def test_a_fault_mid_run_fails_the_running_leaf_with_the_controllers_reason(tmp_path, fault):
+    """The connection dropped, or the controller refusing the next command, while the task probes
+    or servoes: the run fails that leaf with what the controller said, tries to stop the robot
+    (and records whether it could), and leaves a complete run folder."""
+    world = stage_world(seed=0)
+    with GalilEmulator(start=world.stage.coordinates()) as emu:
+        reg = registry_with_galil()
+        reg.add("cameras", "emulated_stage_view", emulated_stage_view(world, emu), "tests")
+        spec = validate_rig(rig_doc(emu.host, emu.port, "emulated_stage_view", speed_counts_s=20000,
+                                    accel_counts_s2=2048000, reply_timeout_s=0.5, stop_timeout_s=1.0), reg, None)
+        task_file = tmp_path / "galil_home.yaml"
+        task_file.write_text(HOME_TASK)
+        task = load_task(task_file, reg, spec.roles())
+
+        def on_tick(tick, ctx):
+            if tick == 12:
+                if fault == "lost connection":
+                    emu.drop_connections()
+                else:
+                    emu.fail_next("PA", 22, "Begin not possible due to Limit Switch")
+        result = run_task(task, spec, reg, out=tmp_path, seed=0, progress=None, plots=False, max_ticks=600,
+                          on_tick=on_tick)
+    assert result.status == "failed", result.reason
+    assert "robot fault" in result.reason and "Galil DMC at 127.0.0.1" in result.reason, result.reason
+    assert result.reason.split(":")[0] in {"init_jacobian", "point_servo"}, result.reason
+    if fault == "controller error":
+        assert "Limit Switch" in result.reason
+    run = yaml.safe_load((result.run_dir / "result.yaml").read_text())
+    assert run["status"] == "failed" and run["summary"]["ticks"] == result.ticks
+    events = [json.loads(line) for line in (result.run_dir / "events.jsonl").read_text().splitlines()]
+    assert any(e["status"] == "STOP" for e in events)
