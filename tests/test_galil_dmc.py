@@ -322,19 +322,24 @@ def emulated_stage_view(world, emulator, letters="ABC"):
     return EmulatedStageView
 
 
+def run_home(tmp_path, world, emu, **run):
+    """HOME_TASK through `run_task` on a galil_dmc rig against the emulator, seeing `world`."""
+    reg = registry_with_galil()
+    reg.add("cameras", "emulated_stage_view", emulated_stage_view(world, emu), "tests")
+    spec = validate_rig(rig_doc(emu.host, emu.port, "emulated_stage_view", speed_counts_s=20000,
+                                accel_counts_s2=2048000, reply_timeout_s=0.5, stop_timeout_s=1.0), reg, None)
+    task_file = tmp_path / "galil_home.yaml"
+    task_file.write_text(HOME_TASK)
+    task = load_task(task_file, reg, spec.roles())
+    return run_task(task, spec, reg, out=tmp_path, seed=0, progress=None, plots=False, **run)
+
+
 def test_a_task_runs_end_to_end_on_the_emulated_controller(tmp_path):
     """Detect the cone vertex, probe the Jacobian, point-servo onto it and store the counts, through
     the runner, the safety envelope and the TCP protocol; accuracy against the scene's ground truth."""
     world = stage_world(seed=0)
     with GalilEmulator(start=world.stage.coordinates()) as emu:
-        reg = registry_with_galil()
-        reg.add("cameras", "emulated_stage_view", emulated_stage_view(world, emu), "tests")
-        spec = validate_rig(rig_doc(emu.host, emu.port, "emulated_stage_view", speed_counts_s=20000,
-                                    accel_counts_s2=2048000, reply_timeout_s=0.5, stop_timeout_s=1.0), reg, None)
-        task_file = tmp_path / "galil_home.yaml"
-        task_file.write_text(HOME_TASK)
-        task = load_task(task_file, reg, spec.roles())
-        result = run_task(task, spec, reg, out=tmp_path, seed=0, progress=None, plots=False, max_ticks=1500)
+        result = run_home(tmp_path, world, emu, max_ticks=1500)
         assert result.status == "succeeded", result.reason
         restarts = len(emu.commands("ST"))
     stored = yaml.safe_load((result.run_dir / "result.yaml").read_text())["stored"]["home"]
@@ -355,13 +360,6 @@ def test_a_fault_mid_run_fails_the_running_leaf_with_the_controllers_reason(tmp_
     (and records whether it could), and leaves a complete run folder."""
     world = stage_world(seed=0)
     with GalilEmulator(start=world.stage.coordinates()) as emu:
-        reg = registry_with_galil()
-        reg.add("cameras", "emulated_stage_view", emulated_stage_view(world, emu), "tests")
-        spec = validate_rig(rig_doc(emu.host, emu.port, "emulated_stage_view", speed_counts_s=20000,
-                                    accel_counts_s2=2048000, reply_timeout_s=0.5, stop_timeout_s=1.0), reg, None)
-        task_file = tmp_path / "galil_home.yaml"
-        task_file.write_text(HOME_TASK)
-        task = load_task(task_file, reg, spec.roles())
 
         def on_tick(tick, ctx):
             if tick == 12:
@@ -369,8 +367,7 @@ def test_a_fault_mid_run_fails_the_running_leaf_with_the_controllers_reason(tmp_
                     emu.drop_connections()
                 else:
                     emu.fail_next("PA", 22, "Begin not possible due to Limit Switch")
-        result = run_task(task, spec, reg, out=tmp_path, seed=0, progress=None, plots=False, max_ticks=600,
-                          on_tick=on_tick)
+        result = run_home(tmp_path, world, emu, max_ticks=600, on_tick=on_tick)
     assert result.status == "failed", result.reason
     assert "robot fault" in result.reason and "Galil DMC at 127.0.0.1" in result.reason, result.reason
     assert result.reason.split(":")[0] in {"init_jacobian", "point_servo"}, result.reason
