@@ -49,8 +49,8 @@ class ImageServo(AxesLeaf):
         goal_detector: OptionalRole("detectors") = Field(
             None, description="re-detect the goal with this detector while servoing, so the goal "
                               "follows a camera that was moved (default: the goal key stays fixed)")
-        redetect_every: int = Field(10, ge=1, description="ticks between goal re-detections: a static goal is "
-                                                          "re-verified at a low rate, not every tick")
+        redetect_every: int = Field(10, ge=1, description="ticks between goal re-detections, one camera at a "
+                                                          "time: a static goal is re-verified at a low rate")
         rest_frames: int = Field(5, ge=0, description="noise-aware servoing: watch the tool this many frames "
                                                       "at rest first and measure its noise σ (>= 2; 0 turns "
                                                       "it off: the paper's plain thresholds)")
@@ -142,15 +142,19 @@ class ImageServo(AxesLeaf):
         return est.J
 
     def _track_goal(self) -> None:
-        """Re-detect a static goal: if a camera moved, its image position moved with it."""
+        """Re-detect a static goal: if a camera moved, its image position moved with it. One
+        camera per re-detection, in turn (every `redetect_every` ticks), so that a tick never pays
+        for a full static-goal detection in every camera at once."""
         role = self.params.goal_detector
         if role is None or self.ctx.tick % self.params.redetect_every:
             return
-        dets = self.ctx.detect(role, self._cams)
-        if not all(d.found for d in dets):
+        cam = self._cams[(self.ctx.tick // self.params.redetect_every) % len(self._cams)]
+        det = self.ctx.detect(role, (cam,))[0]
+        if not det.found:
             return                              # keep the last goal; a miss is not a new goal
-        self._goal = Goal(points={c: np.atleast_2d(d.points) for c, d in zip(self._cams, dets)},
-                          angles={c: d.angle for c, d in zip(self._cams, dets)}, frames=1)
+        points, angles = dict(self._goal.points), dict(self._goal.angles)
+        points[cam], angles[cam] = np.atleast_2d(det.points), det.angle
+        self._goal = Goal(points=points, angles=angles, frames=1)
         self._source.goal_obj = self._goal
         if self.feature_kind == "point":
             self._loop.set_goal(self._source.goal_vector(self._loop.goal.size))
