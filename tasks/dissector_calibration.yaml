@@ -32,6 +32,8 @@ subtrees:
               settle_ticks: "${settle_ticks}"
               speed: "${speed}"
               goal_detector: "${goal_detector}"     # the goal follows a camera that is bumped
+              redetect_every: 1    # one camera a tick: Table I (3 runs per speed) 12/12 this way, 11/12 at 10
+                                   # (the overhead tip lost mid-approach on a path the 10-tick goal took)
               lost_ticks: "${lost_ticks}"
           - store_joints: {name: "store ${label}", label: "${label}", output: "{${label}_joints}"}
 tree:
