@@ -20,7 +20,7 @@ from .dryrun import describe_envelope, moves_real_hardware
 from .interfaces import Detection, Frame, RigContext, WallClock, detect_all
 from .record import new_run_dir
 from .registry import KINDS, STUDIES, PluginError, Registry, default_registry, did_you_mean
-from .rig import build_rig, load_rig, parse_overrides
+from .rig import build_plugin, build_rig, load_rig, parse_overrides
 from .runner import EXIT_INTERRUPTED, EXIT_INVALID, EXIT_OK, first_motion, run_task
 from .tree.build import render_dot, render_text
 from .tree.schema import plugins_markdown, task_schema
@@ -240,14 +240,12 @@ def _detect_devices(rig, reg: Registry, cameras: list[str], detectors: list[str]
     made: list = []
 
     def make(b):
-        context.role = b.role
         try:
-            made.append(reg.get(b.kind, b.plugin).factory(b.params, context))
-        except Exception as exc:
+            made.append(build_plugin(b, reg, context))
+        except InvalidFile:
             for dev in made:
                 _close(dev)
-            raise InvalidFile([Diagnostic(b.mark, f"{b.role}: plugin {b.plugin!r} failed to start: "
-                                                  f"{type(exc).__name__}: {exc}")]) from exc
+            raise
         return made[-1]
     cams = {c: make(rig.cameras[c]) for c in cameras} if live else {}
     dets = {d: make(rig.detectors[d]) for d in detectors}

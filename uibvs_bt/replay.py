@@ -25,11 +25,10 @@ from .record.layout import GROUND_TRUTH_FILE, RECORDING_DIR
 from .record.recording import Recording, RobotState, frame_at, load_recording
 from .record.writer import new_run_dir
 from .registry import Registry
-from .rig import RigSpec
+from .rig import RigSpec, build_plugin
 from .runner import RunResult, TaskRun
 from .safety import Envelope, EnvelopeSpec
 from .tree.context import Rig
-from .tree.source import Diagnostic, InvalidFile
 from .tree.spec import TaskSpec, load_task, read_task_file
 
 __all__ = ["ReplayClock", "ReplayRobot", "ReplaySpinner", "ReplayCamera", "RecordingEnded", "replay_rig",
@@ -133,14 +132,7 @@ class ReplayCamera:
 
 def _detectors(rig_spec: RigSpec, registry: Registry, context: RigContext) -> dict:
     """The rig's detectors alone (its robot and cameras are not built: the recording replaces them)."""
-    out = {}
-    for role, b in rig_spec.detectors.items():
-        context.role = role
-        try:
-            out[role] = registry.get(b.kind, b.plugin).factory(b.params, context)
-        except Exception as exc:
-            raise InvalidFile([Diagnostic(b.mark, f"{role}: plugin {b.plugin!r} failed to start: "
-                                                  f"{type(exc).__name__}: {exc}")]) from exc
+    out = {role: build_plugin(b, registry, context) for role, b in rig_spec.detectors.items()}
     context.role = None
     return out
 

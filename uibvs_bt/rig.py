@@ -240,19 +240,25 @@ def _envelope(doc: dict, top: Mark, robot: PluginBinding | None, registry: Regis
     return spec
 
 
+def build_plugin(binding: PluginBinding, registry: Registry, ctx: RigContext):
+    """One plugin of a validated rig, built with `ctx` (its `role` set to the binding's); a plugin
+    that fails to start is an InvalidFile at its line in the rig file."""
+    ctx.role = binding.role
+    factory = registry.get(binding.kind, binding.plugin).factory
+    try:
+        return factory(binding.params, ctx)
+    except Exception as exc:
+        raise InvalidFile([Diagnostic(binding.mark, f"{binding.role}: plugin {binding.plugin!r} failed to "
+                                                    f"start: {type(exc).__name__}: {exc}")]) from exc
+
+
 def build_rig(spec: RigSpec, registry: Registry, seed: int | None = None) -> tuple[Rig, RigContext]:
     """Instantiate the plugins of a validated rig: robot, then cameras, then detectors."""
     ctx = RigContext(seed=seed)
     ctx.shared["frame_rate_hz"] = spec.frame_rate_hz
 
     def make(b: PluginBinding):
-        ctx.role = b.role
-        factory = registry.get(b.kind, b.plugin).factory
-        try:
-            return factory(b.params, ctx)
-        except Exception as exc:
-            raise InvalidFile([Diagnostic(b.mark, f"{b.role}: plugin {b.plugin!r} failed to start: "
-                                                  f"{type(exc).__name__}: {exc}")]) from exc
+        return build_plugin(b, registry, ctx)
 
     robot = make(spec.robot)
     if not isinstance(robot, Robot) and isinstance(robot, IncrementalRobot):
