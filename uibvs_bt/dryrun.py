@@ -22,7 +22,7 @@ from typing import Callable
 
 import numpy as np
 
-from .interfaces import Robot, RobotWrapper, Spinner, UnitConversions
+from .interfaces import ForwardSpin, Robot, RobotWrapper, wrapper_class
 from .safety import Envelope
 
 Event = Callable[[str, str], None]          # (status, message) → an events.jsonl line
@@ -102,33 +102,15 @@ class DryRunRobot(RobotWrapper):
         self.robot.stop()
 
 
-class _DrySpinner(DryRunRobot):
-    """A dry-run robot that could turn its tool: the spin is logged, the angle and refusal are real."""
+class _DrySpin(ForwardSpin):
+    """What a dry run does with a spin: counted and logged, not sent."""
 
     def spin(self, rate_deg_s: float) -> None:
         self.counts["spins"] += 1
         self._log(f"spin the tool at {float(rate_deg_s):.6g} deg/s")
 
-    def spin_angle_deg(self) -> float:
-        return self.robot.spin_angle_deg()
-
-    def spin_refusal(self) -> str:
-        return self.robot.spin_refusal()
-
-
-class _DryConverting(DryRunRobot):
-    def unit_conversions(self) -> dict[str, tuple[str, float]]:
-        return self.robot.unit_conversions()
-
-
-class _DrySpinnerConverting(_DrySpinner, _DryConverting):
-    pass
-
 
 def dry_run_robot(robot: Robot, event: Event | None = None) -> DryRunRobot:
     """`robot` in a dry run, keeping the optional capabilities it has (and no others, so
     `isinstance(dry, Spinner)` answers as it would for the robot)."""
-    spins, converts = isinstance(robot, Spinner), isinstance(robot, UnitConversions)
-    cls = {(False, False): DryRunRobot, (True, False): _DrySpinner, (False, True): _DryConverting,
-           (True, True): _DrySpinnerConverting}[(spins, converts)]
-    return cls(robot, event)
+    return wrapper_class(DryRunRobot, robot, _DrySpin)(robot, event)

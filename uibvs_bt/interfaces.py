@@ -96,6 +96,41 @@ class RobotWrapper:
             close()
 
 
+class ForwardSpin:
+    """Mixin of a `RobotWrapper` whose robot is a `Spinner`: the angle and the refusal are the
+    robot's (the subclass says what `spin` does in front of it)."""
+
+    def spin_angle_deg(self) -> float:
+        return self.robot.spin_angle_deg()
+
+    def spin_refusal(self) -> str:
+        return self.robot.spin_refusal()
+
+
+class ForwardConversions:
+    """Mixin of a `RobotWrapper` whose robot has `UnitConversions`: they are the robot's."""
+
+    def unit_conversions(self) -> dict[str, tuple[str, float]]:
+        return self.robot.unit_conversions()
+
+
+_WRAPPER_CLASSES: dict[tuple, type] = {}
+
+
+def wrapper_class(base: type, robot, spin: type) -> type:
+    """`base` (a RobotWrapper subclass) with the optional capabilities `robot` has and no others —
+    `spin` (a ForwardSpin subclass saying what `spin()` does) when it is a Spinner, its unit
+    conversions when it has them — so `isinstance(wrapper, Spinner)` answers as for the robot."""
+    mixins = tuple(m for m, has in ((spin, isinstance(robot, Spinner)),
+                                    (ForwardConversions, isinstance(robot, UnitConversions))) if has)
+    if not mixins:
+        return base
+    key = (base, mixins)
+    if key not in _WRAPPER_CLASSES:
+        _WRAPPER_CLASSES[key] = type(base.__name__, (*mixins, base), {"__doc__": base.__doc__})
+    return _WRAPPER_CLASSES[key]
+
+
 @runtime_checkable
 class IncrementalRobot(Protocol):
     """A robot that knows how far it moved, not where it is (e.g. a velocity-controlled arm

@@ -24,7 +24,7 @@ from typing import Annotated, Callable, Optional
 import numpy as np
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
-from .interfaces import Robot, RobotWrapper, Spinner, UnitConversions
+from .interfaces import ForwardSpin, Robot, RobotWrapper, wrapper_class
 from .numbers import Finite, Positive
 
 
@@ -251,35 +251,17 @@ class GuardedRobot(RobotWrapper):
         raise EnvelopeRefusal(message)
 
 
-class _SpinningGuard(GuardedRobot):
-    """A guarded robot that can turn its tool (the wrapped robot is a `Spinner`)."""
+class _GuardedSpin(ForwardSpin):
+    """What a guarded Spinner does with a spin: a non-finite rate is refused, else sent."""
 
     def spin(self, rate_deg_s: float) -> None:
         if not math.isfinite(rate_deg_s):
             self._refuse("non_finite", f"non-finite spin rate {rate_deg_s!r}")
         self.robot.spin(rate_deg_s)
 
-    def spin_angle_deg(self) -> float:
-        return self.robot.spin_angle_deg()
-
-    def spin_refusal(self) -> str:
-        return self.robot.spin_refusal()
-
-
-class _ConvertingGuard(GuardedRobot):
-    def unit_conversions(self) -> dict[str, tuple[str, float]]:
-        return self.robot.unit_conversions()
-
-
-class _SpinningConvertingGuard(_SpinningGuard, _ConvertingGuard):
-    pass
-
 
 def guard_robot(robot: Robot, envelope: Envelope, period_s: float, observation: Observation = lambda: None,
                 event: Event = lambda status, msg: None) -> GuardedRobot:
     """`robot` behind `envelope`, keeping the optional capabilities it has (and no others, so
     `isinstance(guarded, Spinner)` answers as it would for the robot)."""
-    spins, converts = isinstance(robot, Spinner), isinstance(robot, UnitConversions)
-    cls = {(False, False): GuardedRobot, (True, False): _SpinningGuard, (False, True): _ConvertingGuard,
-           (True, True): _SpinningConvertingGuard}[(spins, converts)]
-    return cls(robot, envelope, period_s, observation, event)
+    return wrapper_class(GuardedRobot, robot, _GuardedSpin)(robot, envelope, period_s, observation, event)
