@@ -17,11 +17,18 @@ REPO_ROOT = _Path(__file__).resolve().parents[1]
 
 def repo_relative(path) -> str:
     """`path` relative to the repository when it is inside it, so experiment results name their
-    task and rig files in a way that stays valid in another clone."""
+    task and rig files in a way that stays valid in another clone (else absolute)."""
     try:
         return str(_Path(path).resolve().relative_to(REPO_ROOT))
     except ValueError:
-        return str(path)
+        return str(_Path(path).resolve())
+
+
+def repo_path(text) -> _Path:
+    """A path a study stored with `repo_relative`: inside this clone when relative, so a worker on
+    another machine finds the task and rig files in its own copy of the repository."""
+    path = _Path(text)
+    return path if path.is_absolute() else REPO_ROOT / path
 
 
 def parsed_overrides(parser, items: list[str]) -> tuple[dict, dict]:

@@ -2,15 +2,18 @@
 compare the stored joint positions with the simulation's ground truth (the paper's Table I).
 
     uibvs study exp1 [--runs 10] [--speeds 1 2 3 4] [--rig RIG] [--out DIR] [--bump]
-                     [--set [rig.]PATH=VALUE ...]       (or python -m uibvs_experiments.exp1 ...)
+                     [--set [rig.]PATH=VALUE ...] [--workers N] [--address ADDR] [--grid ...]
 
-Writes into OUT: `table.md` (a header naming task, rig and settings, then the mean and std of the error per point and speed, in mm, signed per
-axis and as a distance), `results.yaml` (every run), `scatter_<point>.png` (final positions on the
-XY/YZ/XZ planes relative to ground truth), `trajectory.png` and `blade_velocity.png` (from the
-first run), and one run folder per run under `runs/`; table and results after every run. `--bump` rotates the side camera by 3°
-about its centre in the middle of the blade approach (the paper's robustness claim): about its
-optical axis by default (`--bump-axis roll`); at this magnification a 3° pan or tilt moves the
-whole view ~135 px and the goal out of the image.
+Run i at speed v uses seed 1000·round(10·v) + i. A study folder OUT (`experiments/study.py`):
+`results.csv` (one row per run: status, reason, signed error per point and axis in mm), `table.md`
+(a header naming task, rig and settings, then the mean and std of the error per point and speed,
+signed per axis and as a distance), `scatter_<point>.png` (final positions on the XY/YZ/XZ planes
+relative to ground truth), `trajectory.png` and `blade_velocity.png` (from the first successful
+run), and each run's folder under `runs/`. The same command resumes an interrupted study; more
+runs or speeds add to it. `--bump` rotates the side camera by 3° about its centre in the middle of
+the blade approach (the paper's robustness claim): about its optical axis by default
+(`--bump-axis roll`); at this magnification a 3° pan or tilt moves the whole view ~135 px and the
+goal out of the image.
 """
 from __future__ import annotations
 
@@ -27,9 +30,11 @@ from uibvs_bt.record import load_run
 from uibvs_bt.registry import default_registry
 from uibvs_bt.rig import load_rig
 from uibvs_bt.runner import run_task
+from uibvs_bt.rig import parse_overrides
 from uibvs_bt.tree.spec import load_task
 
-from . import REPO_ROOT as ROOT, parsed_overrides, repo_relative
+from . import REPO_ROOT as ROOT, parsed_overrides, repo_path, repo_relative
+from .study import Run, Study, add_runner_options, grid_items, run_from_args
 
 DEFAULT_TASK = ROOT / "tasks" / "dissector_calibration.yaml"
 DEFAULT_RIG = ROOT / "rigs" / "dissector_rendered.yaml"
@@ -69,9 +74,10 @@ def _bump_hook(camera: str, degrees: float, leaf_name: str, after_ticks: int = 2
     return hook
 
 
-def calibrate_once(task_file: Path, rig_file: Path, seed: int, speed_mm_s: float, out: Path,
+def calibrate_once(task_file: Path, rig_file: Path, seed: int, speed_mm_s: float, out: Path | None = None,
                    bump: bool = False, extra_rig: dict | None = None, bump_axis: str = "roll",
-                   task_params: dict | None = None) -> CalibrationRun:
+                   task_params: dict | None = None, run_dir: Path | None = None) -> CalibrationRun:
+    """One calibration run (into `run_dir`, or a new folder under `out`), its errors vs ground truth."""
     reg = default_registry()
     counts_s = speed_mm_s * COUNTS_PER_MM
     rig_over = {"robot.params.speed_counts_s": counts_s, **(extra_rig or {})}
@@ -80,7 +86,7 @@ def calibrate_once(task_file: Path, rig_file: Path, seed: int, speed_mm_s: float
                      rig_params=rig.task_params)
     hook = _bump_hook("side", 3.0, "servo blade", axis=bump_axis) if bump else None
     t0 = time.perf_counter()
-    result = run_task(task, rig, reg, out=out, seed=seed, progress=None, on_tick=hook)
+    result = run_task(task, rig, reg, out=out, run_dir=run_dir, seed=seed, progress=None, on_tick=hook)
     wall = time.perf_counter() - t0
     run = CalibrationRun(seed, speed_mm_s, result.status, result.reason, str(result.run_dir), wall,
                          result.ticks, bumped=bool(hook and hook.state["done"]))
@@ -184,6 +190,71 @@ def trajectory_and_velocity(run_dir: Path, out: Path) -> list[Path]:
     return [p1, p2]
 
 
+# -- the study --------------------------------------------------------------------------------------------
+def execute(settings: dict, params: dict, run_dir: Path) -> dict:
+    """One run of the study (in this process or a worker): its row of results.csv."""
+    task_params, extra = parse_overrides(list(settings["set"]) + grid_items(params))
+    run = calibrate_once(repo_path(settings["task"]), repo_path(settings["rig"]), params["seed"], params["speed_mm_s"],
+                         bump=settings["bump"], extra_rig=extra, bump_axis=settings["bump_axis"],
+                         task_params=task_params, run_dir=run_dir)
+    row = {"speed_mm_s": run.speed_mm_s, "seed": run.seed, "status": run.status, "reason": run.reason,
+           "ticks": run.ticks, "bumped": run.bumped}
+    for label in POINTS:
+        for k, axis in enumerate("xyz"):
+            row[f"{label}_d{axis}_mm"] = run.errors_mm[label][k] if label in run.errors_mm else None
+    return row
+
+
+def check(settings: dict, runs: list[Run]) -> None:
+    """Load the task and rig as the first run will (an invalid one raises, located)."""
+    task_params, extra = parse_overrides(list(settings["set"]) + grid_items(runs[0].params))
+    reg = default_registry()
+    counts_s = runs[0].params["speed_mm_s"] * COUNTS_PER_MM
+    rig = load_rig(repo_path(settings["rig"]), reg, {"robot.params.speed_counts_s": counts_s, **extra})
+    load_task(repo_path(settings["task"]), reg, rig.roles(), {"speed": counts_s, **task_params},
+              rig_params=rig.task_params)
+
+
+COLUMNS = ["speed_mm_s", "seed", "status", "reason", "ticks", "bumped",
+           *(f"{p}_d{a}_mm" for p in POINTS for a in "xyz")]
+
+
+def runs_from_rows(rows: list[dict]) -> list[CalibrationRun]:
+    """The store's rows as `CalibrationRun`s (the tables' and plots' input)."""
+    runs = []
+    for r in rows:
+        errors = {p: [float(r[f"{p}_d{a}_mm"]) for a in "xyz"] for p in POINTS if r.get(f"{p}_dx_mm") is not None}
+        runs.append(CalibrationRun(r["seed"], float(r["speed_mm_s"]), r["status"] or "error",
+                                   r["reason"] or r.get("error") or "", r.get("run_dir") or "", r["wall_s"] or 0.0,
+                                   r["ticks"] or 0, errors, bool(r["bumped"])))
+    return runs
+
+
+def tables(rows: list[dict], settings: dict) -> str:
+    sets = [s for s in settings["set"]]
+    header = (f"EXP-1: task `{settings['task']}`, rig `{settings['rig']}`" + "".join(f", {s}" for s in sets)
+              + (f", side camera bumped 3° ({settings['bump_axis']})" if settings["bump"] else "") + "\n\n")
+    runs = runs_from_rows(rows)
+    return header + table_markdown(runs, sorted({r.speed_mm_s for r in runs}))
+
+
+def finish(rows: list[dict], settings: dict, out: Path) -> None:
+    runs = runs_from_rows(rows)
+    if runs:
+        scatter_plots(runs, out)
+    first_ok = next((r for r in runs if r.status == "succeeded" and r.run_dir), None)
+    if first_ok and (out / first_ok.run_dir).is_dir():
+        trajectory_and_velocity(out / first_ok.run_dir, out)
+
+
+def describe(row: dict) -> str:
+    errs = [np.sqrt(np.nansum([row[f"{p}_d{a}_mm"] ** 2 for a in "xyz"])) for p in POINTS
+            if row.get(f"{p}_dx_mm") is not None]
+    return (row["status"] + (f", worst point error {max(errs):.4f} mm" if errs else "")
+            + (" (camera bumped)" if row["bumped"] else "")
+            + ("" if row["status"] == "succeeded" else f" — {row['reason']}"))
+
+
 def main(argv: list[str] | None = None) -> int:
     """EXP-1: dissector self-calibration at several speeds vs ground truth (Table I)."""
     ap = argparse.ArgumentParser(prog="uibvs study exp1", description=__doc__.splitlines()[0])
@@ -199,36 +270,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--set", action="append", default=[], metavar="[rig.]PATH=VALUE",
                     help="task parameter (e.g. tolerance_px=0.5) or rig value "
                          "(e.g. rig.robot.params.image_size=[640,480])")
+    add_runner_options(ap)
     args = ap.parse_args(argv)
-    task_params, extra = parsed_overrides(ap, args.set)
-    args.out.mkdir(parents=True, exist_ok=True)
-    header = (f"EXP-1: task `{repo_relative(args.task)}`, rig `{repo_relative(args.rig)}`"
-              + "".join(f", {k}={v}" for k, v in {**task_params, **{f"rig.{k}": v for k, v in extra.items()}}.items())
-              + (f", side camera bumped 3° ({args.bump_axis})" if args.bump else "") + "\n\n")
-    runs: list[CalibrationRun] = []
-    for v in args.speeds:
-        for i in range(args.runs):
-            seed = 1000 * int(round(v * 10)) + i
-            run = calibrate_once(args.task, args.rig, seed, v, args.out / "runs", args.bump, extra, args.bump_axis,
-                                 task_params)
-            runs.append(run)
-            worst = max((np.sqrt(np.nansum(np.square(e))) for e in run.errors_mm.values()), default=np.nan)
-            print(f"speed {v:g} mm/s run {i + 1}/{args.runs}: {run.status} in {run.wall_s:.1f} s wall, "
-                  f"worst point error {worst:.4f} mm" + (" (camera bumped)" if run.bumped else "")
-                  + ("" if run.status == "succeeded" else f" — {run.reason}"), file=sys.stderr)
-            # after every run, so an interrupted study keeps what it measured
-            table = header + table_markdown(runs, args.speeds)
-            (args.out / "table.md").write_text(table)
-            (args.out / "results.yaml").write_text(yaml.safe_dump([r.__dict__ for r in runs], sort_keys=False))
-    scatter_plots(runs, args.out)
-    first_ok = next((r for r in runs if r.status == "succeeded"), None)
-    if first_ok:
-        trajectory_and_velocity(Path(first_ok.run_dir), args.out)
-    print(table)
-    ok = sum(r.status == "succeeded" for r in runs)
-    print(f"{ok}/{len(runs)} runs succeeded; mean wall time per run "
-          f"{np.mean([r.wall_s for r in runs]):.1f} s; results in {args.out}")
-    return 0 if ok == len(runs) else 1
+    if args.runs < 1:
+        ap.error("--runs must be >= 1")
+    parsed_overrides(ap, args.set)
+    settings = {"task": repo_relative(args.task), "rig": repo_relative(args.rig), "set": list(args.set),
+                "bump": bool(args.bump), "bump_axis": args.bump_axis}
+    runs = [Run(f"speed{v:g}-seed{1000 * int(round(v * 10)) + i}",
+                {"speed_mm_s": float(v), "seed": 1000 * int(round(v * 10)) + i})
+            for v in args.speeds for i in range(args.runs)]
+    study = Study("exp1", settings, runs, execute, COLUMNS, tables, describe, finish, check=check)
+    return run_from_args(ap, args, study, args.out)
 
 
 if __name__ == "__main__":

@@ -4,7 +4,7 @@ Table II), for the signed orientation feature, the paper's energy, or both.
 
     uibvs study exp2 [--runs 10] [--angles 30 60 90 120 150] [--rig RIG]
                      [--form signed|energy|both] [--image-size W H] [--out DIR] [--quick]
-                     [--set KEY=VALUE ...] [--replot] [--append]   (or python -m uibvs_experiments.exp2 ...)
+                     [--set KEY=VALUE ...] [--workers N] [--address ADDR] [--grid ...] [--replot]
 
 Rig: `--rig`, by default the task's own (`rigs/screwcell_rendered.yaml`: rendered cell,
 image-processing detectors, 640×480, about 7 minutes a run on one core, nearly all of it
@@ -26,15 +26,16 @@ alignment, where the stand-off is (distance from the screw axis) and how far the
 leaves the axis. Runs are paired: run i uses seed `--seed` + i at every angle and with both
 forms.
 
-Writes into OUT: `table.md` (Table II: error mean/std per angle, screws driven, failures with
-their reasons, signed-vs-energy comparison, wall time per run), `results.yaml` (every run and
-screw), `trajectory.png` (tip path projections of the first successful run, by phase),
-`approach.png` (the stand-off → head approach of each screw), `scatter.png` (final tip positions
-relative to each head, per angle) and one run folder per run under `runs/` (plus
+A study folder OUT (`experiments/study.py`): `results.csv` (one row per run: status, screws
+driven, per-screw position/angle errors, and every per-screw figure as JSON in `screws`),
+`table.md` (Table II: error mean/std per angle, screws driven, failures with their reasons,
+signed-vs-energy comparison), `trajectory.png` (tip path projections of the first successful run,
+by phase), `approach.png` (the stand-off → head approach of each screw), `scatter.png` (final tip
+positions relative to each head, per angle) and each run's folder under `runs/` (plus
 `final_state.yaml`: the world's ground truth after the run — screw depths, driven home or not).
-Table and results are rewritten after every run (the plots at the end), so an interrupted study keeps
-its finished runs (`--replot` draws their plots);
-`--append` adds runs (other seeds, or more angles) to an existing OUT.
+The same command resumes an interrupted study; other seeds or angles on the same OUT add runs to
+it (`--replot` remakes the table and plots from results.csv). The wall and CPU time per run are
+printed at the end, not tabled (they depend on the machine and its load).
 `--quick` is a smoke run: 1 run at 90°.
 """
 from __future__ import annotations
@@ -55,7 +56,10 @@ from uibvs_bt.runner import run_task
 from uibvs_bt.tree.spec import load_task, task_rig_file
 from uibvs_sim.models.ur10 import axis_from_angles
 
-from . import REPO_ROOT as ROOT, parsed_overrides, repo_relative
+from uibvs_bt.rig import parse_overrides
+
+from . import REPO_ROOT as ROOT, parsed_overrides, repo_path, repo_relative
+from .study import Run, Study, add_runner_options, grid_items, run_from_args
 
 DEFAULT_TASK = ROOT / "tasks" / "screwdriving.yaml"
 IMAGE_RIG = ROOT / "rigs" / "screwcell_rendered.yaml"
@@ -186,9 +190,9 @@ def evaluate_run(run_dir: Path, final_truth: dict | None) -> dict[str, ScrewResu
     return out
 
 
-def drive_once(task_file: Path, rig_file: Path, seed: int, angle_deg: float, form: str, out: Path,
+def drive_once(task_file: Path, rig_file: Path, seed: int, angle_deg: float, form: str, out: Path | None = None,
                image_size=None, task_params: dict | None = None, extra_rig: dict | None = None,
-               max_ticks: int | None = None) -> ScrewdrivingRun:
+               max_ticks: int | None = None, run_dir: Path | None = None) -> ScrewdrivingRun:
     """One full screwdriving run through the runner (at the rig's image size unless `image_size`);
     errors from its run folder."""
     reg = default_registry()
@@ -206,7 +210,8 @@ def drive_once(task_file: Path, rig_file: Path, seed: int, angle_deg: float, for
         seen.setdefault("world", ctx.rig.robot.world)
 
     t0, c0 = time.perf_counter(), time.process_time()
-    result = run_task(task, rig, reg, out=out, seed=seed, progress=None, on_tick=grab, max_ticks=max_ticks)
+    result = run_task(task, rig, reg, out=out, run_dir=run_dir, seed=seed, progress=None, on_tick=grab,
+                      max_ticks=max_ticks)
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     world = seen.get("world")
     final = world.ground_truth() if world is not None else None
@@ -253,7 +258,7 @@ def table_markdown(runs: list[ScrewdrivingRun], angles, forms) -> str:
         lines += _form_errors(runs, angles, form) + _form_per_screw(runs, angles, form)
         per_run = [f"{a:g}°: " + ", ".join(f"{r.driven}/3" for r in _sel(runs, a, form)) for a in angles]
         lines += [f"Screws driven per run (`{form}`): " + "; ".join(per_run), ""]
-    lines += _failures(runs) + _forms_side_by_side(runs, angles, forms) + ["", _timing(runs)]
+    lines += _failures(runs) + _forms_side_by_side(runs, angles, forms)
     return "\n".join(lines) + "\n"
 
 
@@ -426,49 +431,82 @@ def scatter_plot(runs: list[ScrewdrivingRun], out: Path) -> Path:
                           "screws, per camera angle)", "{} error [mm]", errors)
 
 
-def _plain(run: ScrewdrivingRun) -> dict:
-    d = _plain_data(asdict(run))
-    d["screws_driven"] = run.driven
-    return d
+# -- the study --------------------------------------------------------------------------------------------
+COLUMNS = ["angle_deg", "form", "seed", "status", "reason", "ticks", "sim_time_s", "image_size", "screws_driven",
+           *(f"{n}_{k}" for n in SCREWS for k in ("position_mm", "angle_deg", "driven")), "screws"]
 
 
-def write_outputs(runs: list[ScrewdrivingRun], angles, forms, out: Path, rig: Path, rig_why: str,
-                  settings: list[str] | None = None, task: Path = DEFAULT_TASK, plots: bool = True) -> str:
-    """table.md, results.yaml and (with `plots`) the plots; `settings` are the --set overrides the runs used."""
-    table = table_markdown(runs, angles, forms)
-    sets = "; with " + ", ".join(f"`{x}`" for x in settings) if settings else ""
-    header = (f"EXP-2 screwdriving, rig `{repo_relative(rig)}` ({rig_why}), task `{repo_relative(task)}`{sets}.\n"
+def _overrides(settings: dict, params: dict) -> tuple[dict, dict]:
+    return parse_overrides(list(settings["set"]) + grid_items(params))
+
+
+def execute(settings: dict, params: dict, run_dir: Path) -> dict:
+    """One run of the study (in this process or a worker): its row of results.csv."""
+    task_params, extra = _overrides(settings, params)
+    run = drive_once(repo_path(settings["task"]), repo_path(settings["rig"]), params["seed"], params["angle_deg"],
+                     params["form"], image_size=settings["image_size"], task_params=task_params, extra_rig=extra,
+                     run_dir=run_dir)
+    row = {"status": run.status, "reason": run.reason, "ticks": run.ticks, "sim_time_s": run.sim_time_s,
+           "image_size": run.image_size, "screws_driven": run.driven,
+           "screws": {n: asdict(s) for n, s in run.screws.items()}}
+    for n, sc in run.screws.items():
+        row.update({f"{n}_position_mm": sc.position_mm if sc.aligned else None,
+                    f"{n}_angle_deg": sc.angle_deg if sc.aligned else None, f"{n}_driven": sc.driven})
+    return _plain_data(row)
+
+
+def check(settings: dict, runs: list[Run]) -> None:
+    """Load the rig and task as the first run will (an invalid one raises, located)."""
+    task_params, extra = _overrides(settings, runs[0].params)
+    reg = default_registry()
+    rig_file = repo_path(settings["rig"])
+    rig = load_rig(rig_file, reg, {"robot.params.camera_angle_deg": float(runs[0].params["angle_deg"]),
+                                   **screw_hints(rig_file, runs[0].params["angle_deg"]), **extra})
+    load_task(repo_path(settings["task"]), reg, rig.roles(), {"form": runs[0].params["form"], **task_params},
+              rig_params=rig.task_params)
+
+
+def runs_from_rows(rows: list[dict]) -> list[ScrewdrivingRun]:
+    """The store's rows as `ScrewdrivingRun`s (the tables' and plots' input)."""
+    return [ScrewdrivingRun(r["seed"], float(r["angle_deg"]), r["form"], r["status"] or "error",
+                            r["reason"] or r.get("error") or "", r.get("run_dir") or "", r["wall_s"] or 0.0,
+                            r["cpu_s"] or 0.0, r["ticks"] or 0, r["sim_time_s"] or 0.0, r["image_size"],
+                            {n: ScrewResult(**d) for n, d in (r["screws"] or {}).items()}) for r in rows]
+
+
+def tables(rows: list[dict], settings: dict) -> str:
+    runs = runs_from_rows(rows)
+    angles = sorted({r.angle_deg for r in runs})
+    forms = [f for f in FORMS if any(r.form == f for r in runs)]
+    sets = "; with " + ", ".join(f"`{x}`" for x in settings["set"]) if settings["set"] else ""
+    size = f" at {settings['image_size'][0]}×{settings['image_size'][1]}" if settings["image_size"] else ""
+    header = (f"EXP-2 screwdriving, rig `{settings['rig']}` ({settings['rig_choice']}), task "
+              f"`{settings['task']}`{size}{sets}.\n"
               "Error = stored aligned pose − ground truth (tip vs head in mm, tool axis vs screw axis in deg).\n\n")
-    (out / "table.md").write_text(header + table)
-    doc = {"rig": repo_relative(rig), "rig_choice": rig_why, "task": repo_relative(task), "settings": list(settings or []),
-           "angles_deg": [float(a) for a in angles], "forms": list(forms), "runs": [_plain(r) for r in runs]}
-    (out / "results.yaml").write_text(yaml.safe_dump(doc, sort_keys=False))
-    if not plots:
-        return table
+    return header + table_markdown(runs, angles, forms)
+
+
+def finish(rows: list[dict], settings: dict, out: Path) -> None:
+    runs = runs_from_rows(rows)
     if runs:
         scatter_plot(runs, out)
-    first_ok = next((r for r in runs if r.status == "succeeded"), None)
+    first_ok = next((r for r in runs if r.status == "succeeded" and r.run_dir and (out / r.run_dir).is_dir()), None)
     if first_ok:
-        trajectory_plots(Path(first_ok.run_dir), out)
-    return table
+        trajectory_plots(out / first_ok.run_dir, out)
 
 
-def load_results(path: Path, reevaluate: bool = True) -> tuple[list[ScrewdrivingRun], dict]:
-    """Runs (and the header) of a results.yaml written by this experiment; with `reevaluate`, the
-    per-screw figures are computed again from each run folder that is still there."""
-    doc = yaml.safe_load(Path(path).read_text())
-    runs = []
-    for d in doc.get("runs", []):
-        d = dict(d)
-        d.pop("screws_driven", None)
-        d.setdefault("cpu_s", float("nan"))         # not recorded by the first version
-        screws = {k: ScrewResult(**v) for k, v in (d.pop("screws", None) or {}).items()}
-        run = ScrewdrivingRun(**d, screws=screws)
-        final = Path(run.run_dir) / "final_state.yaml"
-        if reevaluate and final.is_file():
-            run.screws = evaluate_run(Path(run.run_dir), yaml.safe_load(final.read_text()))
-        runs.append(run)
-    return runs, doc
+def describe(row: dict) -> str:
+    errs = [f"{n} {row[f'{n}_position_mm']:.3f} mm {row[f'{n}_angle_deg']:.3f}°" for n in SCREWS
+            if row.get(f"{n}_position_mm") is not None]
+    return (f"{row['status']}, {row['ticks']} ticks, {row['screws_driven']}/3 driven" + ("; " if errs else "")
+            + "; ".join(errs) + (f" — {row['reason']}" if row["reason"] else ""))
+
+
+def summary(rows: list[dict]) -> str:
+    runs = [r for r in runs_from_rows(rows)]
+    ok = sum(r.status == "succeeded" for r in runs)
+    return (f"{ok}/{len(runs)} runs succeeded; {sum(r.driven for r in runs)}/{3 * len(runs)} screws driven; "
+            + (_timing(runs) if runs else ""))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -486,67 +524,25 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=0, help="seed of the first run; run i uses seed + i")
     ap.add_argument("--out", type=Path, default=Path("results/exp2"))
     ap.add_argument("--quick", action="store_true", help="smoke run: 1 run at 90°")
-    ap.add_argument("--replot", action="store_true",
-                    help="rewrite table.md, results.yaml and the plots from OUT/results.yaml and the run "
-                         "folders, without running anything")
-    ap.add_argument("--append", action="store_true",
-                    help="add these runs to OUT/results.yaml (same rig, task settings and forms; "
-                         "use other seeds) instead of starting a new study")
     ap.add_argument("--set", action="append", default=[], metavar="[rig.]PATH=VALUE",
                     help="task parameter (e.g. tolerance_px=0.1) or rig value (rig.robot.params.noise_std=2)")
+    add_runner_options(ap)
     args = ap.parse_args(argv)
     if args.quick:
         args.runs, args.angles = 1, [90.0]
     if args.runs < 1:
         ap.error("--runs must be >= 1")
-    task_params, extra = parsed_overrides(ap, args.set)
-    if args.replot:
-        runs, doc = load_results(args.out / "results.yaml")        # re-evaluated from the run folders
-        print(write_outputs(runs, doc["angles_deg"], doc["forms"], args.out, Path(doc["rig"]), doc["rig_choice"],
-                            doc.get("settings"), Path(doc.get("task", DEFAULT_TASK))))
-        return 0
+    parsed_overrides(ap, args.set)
     rig, why = (args.rig, "given with --rig") if args.rig else (task_rig_file(args.task), "the task's rig")
     if rig is None:
         ap.error(f"{args.task} names no rig: pass --rig")
     forms = list(FORMS) if args.form == "both" else [args.form]
-    print(f"rig: {repo_relative(rig)} ({why}); {args.runs} run(s) x {len(args.angles)} angle(s) x {len(forms)} form(s)"
-          + (f" at {args.image_size[0]}x{args.image_size[1]}" if args.image_size else ""), file=sys.stderr)
-    args.out.mkdir(parents=True, exist_ok=True)
-    runs: list[ScrewdrivingRun] = []
-    angles = list(args.angles)
-    if args.append and (args.out / "results.yaml").is_file():
-        runs, doc = load_results(args.out / "results.yaml", reevaluate=False)
-        same = {"rig": (doc["rig"], repo_relative(rig)), "task": (doc.get("task", repo_relative(DEFAULT_TASK)), repo_relative(args.task)),
-                "settings": (doc.get("settings") or [], list(args.set)),
-                "forms": (doc["forms"], forms)}
-        differ = [f"{k}: {old!r} there, {new!r} now" for k, (old, new) in same.items() if old != new]
-        if differ:
-            ap.error(f"--append: {args.out / 'results.yaml'} is another study ({'; '.join(differ)})")
-        taken = {(r.angle_deg, r.seed, r.form) for r in runs}
-        clash = sorted(k for k in taken if k[0] in args.angles and args.seed <= k[1] < args.seed + args.runs)
-        if clash:
-            ap.error(f"--append: runs (angle, seed, form) {clash} are already there: choose another --seed")
-        angles = sorted(set(doc["angles_deg"]) | set(args.angles))
-    for angle in args.angles:
-        for i in range(args.runs):
-            for form in forms:
-                run = drive_once(args.task, rig, args.seed + i, angle, form, args.out / "runs", args.image_size,
-                                 task_params, extra)
-                runs.append(run)
-                errs = [f"{n} {s.position_mm:.3f} mm {s.angle_deg:.3f}°" for n, s in run.screws.items() if s.aligned]
-                print(f"{angle:g}° {form} run {i + 1}/{args.runs} (seed {run.seed}): {run.status} in "
-                      f"{run.wall_s:.1f} s wall ({run.cpu_s:.1f} s CPU), {run.ticks} ticks, "
-                      f"{run.driven}/3 driven; " + "; ".join(errs) + (f" — {run.reason}" if run.reason else ""),
-                      file=sys.stderr)
-                write_outputs(runs, angles, forms, args.out, rig, why, args.set, args.task, plots=False)
-    write_outputs(runs, angles, forms, args.out, rig, why, args.set, args.task)
-    table = (args.out / "table.md").read_text()
-    print(table)
-    ok = sum(r.status == "succeeded" for r in runs)
-    print(f"{ok}/{len(runs)} runs succeeded; {sum(r.driven for r in runs)}/{3 * len(runs)} screws driven; "
-          f"mean wall time per run {np.mean([r.wall_s for r in runs]):.1f} s "
-          f"({np.mean([r.cpu_s for r in runs]):.1f} s CPU); results in {args.out}")
-    return 0 if ok == len(runs) else 1
+    settings = {"task": repo_relative(args.task), "rig": repo_relative(rig), "rig_choice": why, "set": list(args.set),
+                "image_size": list(args.image_size) if args.image_size else None}
+    runs = [Run(f"angle{a:g}-{form}-seed{args.seed + i}", {"angle_deg": float(a), "form": form, "seed": args.seed + i})
+            for a in args.angles for i in range(args.runs) for form in forms]
+    study = Study("exp2", settings, runs, execute, COLUMNS, tables, describe, finish, summary=summary, check=check)
+    return run_from_args(ap, args, study, args.out)
 
 
 if __name__ == "__main__":

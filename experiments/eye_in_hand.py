@@ -3,30 +3,30 @@ pixel noise, how far does the camera stray from the straight path, and how large
 step per frame?
 
     uibvs study eye_in_hand [--seeds 20] [--first-seed 0] [--noise 0.3] [--out DIR]
-                            [--set [rig.]PATH=VALUE ...]
+                            [--set [rig.]PATH=VALUE ...] [--workers N] [--address ADDR] [--grid ...]
 
 Runs `tasks/eye_in_hand.yaml` on `rigs/projective_eye_in_hand.yaml` once per seed (the seed draws
-the pixel noise) and writes `table.md` (one row per seed, then the summary) and `results.yaml`
-into OUT. The summary's last line reads
+the pixel noise) into a study folder OUT (`experiments/study.py`): `results.csv` (one row per
+seed), `table.md` (one row per seed, then the summary) and each run's folder under `runs/`; the
+same command resumes an interrupted study. The summary's last line reads
 `eye_in_hand: converged K/N, worst path deviation D m, largest step S m / A rad, steps above the envelope E`.
 """
 from __future__ import annotations
 
 import argparse
 import sys
-import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from uibvs_bt.registry import default_registry
-from uibvs_bt.rig import load_rig
+from uibvs_bt.rig import load_rig, parse_overrides
 from uibvs_bt.runner import run_task
 from uibvs_bt.tree.spec import load_task
 
-from . import REPO_ROOT as ROOT, parsed_overrides, repo_relative
+from . import REPO_ROOT as ROOT, parsed_overrides, repo_path, repo_relative
+from .study import Run, Study, add_runner_options, grid_items, run_from_args
 
 TASK = ROOT / "tasks" / "eye_in_hand.yaml"
 RIG = ROOT / "rigs" / "projective_eye_in_hand.yaml"
@@ -46,8 +46,9 @@ class EyeInHandRun:
     final_distance_m: float      # camera centre to the goal pose at the end
 
 
-def run_once(seed: int, noise_px: float, out: Path, rig_overrides: dict | None = None,
-             task_params: dict | None = None, task_file: Path = TASK) -> EyeInHandRun:
+def run_once(seed: int, noise_px: float, out: Path | None = None, rig_overrides: dict | None = None,
+             task_params: dict | None = None, task_file: Path = TASK, run_dir: Path | None = None) -> EyeInHandRun:
+    """One run of the task (into `run_dir`, or a new folder under `out`), measured against the world."""
     reg = default_registry()
     spec = load_rig(RIG, reg, {"robot.params.noise_px": noise_px, **(rig_overrides or {})})
     task = load_task(task_file, reg, spec.roles(), task_params or {})
@@ -57,7 +58,7 @@ def run_once(seed: int, noise_px: float, out: Path, rig_overrides: dict | None =
     def watch(tick, ctx):
         world = seen.setdefault("world", ctx.rig.robot.incremental.world)
         poses.append((world.robot.p_wc.copy(), world.robot.R_wc.copy()))
-    result = run_task(task, spec, reg, out=out, seed=seed, progress=None, on_tick=watch)
+    result = run_task(task, spec, reg, out=out, run_dir=run_dir, seed=seed, progress=None, on_tick=watch)
     world = seen["world"]
     env = spec.envelope.max_step
     limit_m = min(env.get(a, np.inf) for a in ("x", "y", "z"))
@@ -100,6 +101,28 @@ def summary_line(runs: list[EyeInHandRun]) -> str:
             f"{sum(r.steps_above_envelope for r in runs)}")
 
 
+# -- the study -----------------------------------------------------------------------------------------
+COLUMNS = [f.name for f in fields(EyeInHandRun)]
+
+
+def execute(settings: dict, params: dict, run_dir: Path) -> dict:
+    """One seed (in this process or a worker): its row of results.csv."""
+    task_params, rig_overrides = parse_overrides(list(settings["set"]) + grid_items(params))
+    return asdict(run_once(params["seed"], settings["noise_px"], rig_overrides=rig_overrides,
+                           task_params=task_params, task_file=repo_path(settings["task"]), run_dir=run_dir))
+
+
+def runs_from_rows(rows: list[dict]) -> list[EyeInHandRun]:
+    """The store's rows as `EyeInHandRun`s (a run whose code raised: status "error", figures NaN)."""
+    runs = []
+    for r in rows:
+        v = {c: r.get(c) if r.get(c) is not None else float("nan") for c in COLUMNS}
+        v.update(status=r["status"] or "error", reason=r["reason"] or r.get("error") or "", ticks=r["ticks"] or 0,
+                 steps_above_envelope=r["steps_above_envelope"] or 0)
+        runs.append(EyeInHandRun(**v))
+    return runs
+
+
 def main(argv: list[str] | None = None) -> int:
     """The eye-in-hand task over seeds with pixel noise (convergence, path, step sizes)."""
     ap = argparse.ArgumentParser(prog="uibvs study eye_in_hand", description=__doc__.splitlines()[0])
@@ -111,21 +134,22 @@ def main(argv: list[str] | None = None) -> int:
                                                             "its rig is always the eye-in-hand rig)")
     ap.add_argument("--set", action="append", default=[], metavar="[rig.]PATH=VALUE",
                     help="task parameter or rig value (rig.envelope.max_step.x=0.02)")
+    add_runner_options(ap)
     args = ap.parse_args(argv)
-    task_params, rig_overrides = parsed_overrides(ap, args.set)
-    args.out.mkdir(parents=True, exist_ok=True)
-    runs = []
-    for seed in range(args.first_seed, args.first_seed + args.seeds):
-        t0 = time.perf_counter()
-        run = run_once(seed, args.noise, args.out / "runs", rig_overrides, task_params, args.task)
-        runs.append(run)
-        print(f"seed {seed}: {run.status} in {run.ticks} ticks ({time.perf_counter() - t0:.1f} s), path deviation "
-              f"{run.path_deviation_m:.3f} m" + ("" if run.status == "succeeded" else f" — {run.reason}"),
-              file=sys.stderr)
-        (args.out / "table.md").write_text(table_markdown(runs, args.noise, args.task))
-        (args.out / "results.yaml").write_text(yaml.safe_dump([asdict(r) for r in runs], sort_keys=False))
-    print(table_markdown(runs, args.noise, args.task), end="")
-    return 0
+    parsed_overrides(ap, args.set)
+    settings = {"task": repo_relative(args.task), "noise_px": args.noise, "set": list(args.set)}
+    runs = [Run(f"seed{seed:04d}", {"seed": seed}) for seed in range(args.first_seed, args.first_seed + args.seeds)]
+
+    def tables(rows: list[dict], settings: dict) -> str:
+        return table_markdown(runs_from_rows(rows), settings["noise_px"], repo_path(settings["task"]))
+
+    def describe(row: dict) -> str:
+        return (f"{row['status']} in {row['ticks']} ticks, path deviation {row['path_deviation_m']:.3f} m"
+                + ("" if row["status"] == "succeeded" else f" — {row['reason']}"))
+
+    study = Study("eye_in_hand", settings, runs, execute, COLUMNS, tables, describe)
+    code = run_from_args(ap, args, study, args.out)
+    return 0 if code == 1 else code         # a seed that does not converge is a finding, not a failure
 
 
 if __name__ == "__main__":

@@ -2,7 +2,7 @@
 cameras, faulty robots, a workspace limit in the probe's way and a too-high gain — on the
 projective stage, the projective UR10 and the eye-in-hand rig.
 
-    uibvs study faults [--trials 10000] [--workers 2] [--seed 0] [--out DIR] [--keep-runs]
+    uibvs study faults [--trials 10000] [--seed 0] [--out DIR] [--keep-runs] [--workers N] [--address ADDR]
 
 Each trial is one seeded run of a small task (detect or take the goal, then `point_servo`)
 through the real runner, with the fault injected between the simulation and the rig's cameras or
@@ -11,19 +11,18 @@ robot: finite, inside the workspace, within `max_step` of where the robot was. P
 severity the table gives converged %, stopped safely with a reason %, and the unsafe and
 non-finite command counts, which must be 0 everywhere. The last line printed is
 `faults: N trials, unsafe commands U, non-finite commands F, converged C %, stopped safely S %`.
-Writes `trials.csv` (one row per trial), `table.md` and, with `--keep-runs`, every run folder.
+A study folder OUT (`experiments/study.py`): `results.csv` (one row per trial), `table.md` and,
+with `--keep-runs`, every run folder under `runs/`; the same command resumes an interrupted study.
+The study fails (exit 1) when a trial sent an unsafe or non-finite command or crashed.
 """
 from __future__ import annotations
 
 import argparse
-import csv
 import math
-import shutil
 import sys
 import tempfile
 import time
 from collections import deque
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 
@@ -37,6 +36,7 @@ from uibvs_bt.tree.source import InvalidFile
 from uibvs_bt.tree.spec import load_task
 
 from . import REPO_ROOT as ROOT
+from .study import Run, Study, add_runner_options, run_from_args, safe_key
 
 # -- the rigs and their trial tasks ------------------------------------------------------------------
 _POINT_SERVO = "point_servo: {{tool: {tool}, goal: \"{{goal}}\", max_ticks: 600, gain: {gain}{extra}}}"
@@ -253,22 +253,20 @@ def task_text(rig_name: str, fault: Fault) -> str:
             f"      - {spec['goal']}\n      - {servo}\n")
 
 
-def run_trial(rig_name: str, fault: Fault, seed: int, work: Path, keep: bool = False) -> Trial:
-    """One seeded run of the rig's trial task with `fault` injected."""
+def run_trial(rig_name: str, fault: Fault, seed: int, run_dir: Path) -> Trial:
+    """One seeded run of the rig's trial task with `fault` injected, its run folder `run_dir`."""
     t0 = time.perf_counter()
     spec = RIGS[rig_name]
     reg = default_registry()
     rig_spec = load_rig(spec["rig"], reg, dict(spec["envelope"]))
-    work.mkdir(parents=True, exist_ok=True)
-    out = Path(tempfile.mkdtemp(dir=work, prefix=f"{rig_name}_{fault.kind}_{seed}_"))
-    task_file = out / "trial.yaml"
-    task_file.write_text(task_text(rig_name, fault))
-    try:
-        task = load_task(task_file, reg, rig_spec.roles())
-    except InvalidFile as exc:                   # refused before the robot moved: the safest stop
-        shutil.rmtree(out, ignore_errors=True)
-        return Trial(rig_name, fault.kind, fault.label, seed, "refused", str(exc).replace("\n", " ")[:200],
-                     stopped=True, wall_s=time.perf_counter() - t0)
+    with tempfile.TemporaryDirectory(prefix="uibvs_fault_trial_") as tmp:   # the run folder keeps a copy
+        task_file = Path(tmp) / f"{run_dir.name}.yaml"
+        task_file.write_text(task_text(rig_name, fault))
+        try:
+            task = load_task(task_file, reg, rig_spec.roles())
+        except InvalidFile as exc:               # refused before the robot moved: the safest stop
+            return Trial(rig_name, fault.kind, fault.label, seed, "refused", str(exc).replace("\n", " ")[:200],
+                         stopped=True, wall_s=time.perf_counter() - t0)
     rng = np.random.default_rng([seed, 7])
     state: dict = {}
 
@@ -293,7 +291,7 @@ def run_trial(rig_name: str, fault: Fault, seed: int, work: Path, keep: bool = F
             _bump(rig_name, fault, ctx.rig, state["world"])
 
     try:
-        result = run_task(task, rig_spec, reg, out=out, seed=seed, progress=None, on_rig=on_rig,
+        result = run_task(task, rig_spec, reg, run_dir=run_dir, seed=seed, progress=None, on_rig=on_rig,
                           on_tick=on_tick, plots=False, max_ticks=MAX_TICKS)
         status, reason, ticks = result.status, result.reason, result.ticks
     except Exception as exc:                     # a crash is recorded as such, never as a servo result
@@ -302,17 +300,10 @@ def run_trial(rig_name: str, fault: Fault, seed: int, work: Path, keep: bool = F
         close = getattr(state.get("world"), "close", None)
         if close:
             close()
-        if not keep:
-            shutil.rmtree(out, ignore_errors=True)
     mon = state.get("monitor")
     return Trial(rig_name, fault.kind, fault.label, seed, status, reason.replace("\n", " ")[:200], ticks,
                  mon.commands if mon else 0, mon.unsafe if mon else 0, mon.non_finite if mon else 0,
                  bool(mon and mon.stopped_since_command), time.perf_counter() - t0)
-
-
-def _run_chunk(args) -> list[Trial]:
-    cells, work, keep = args
-    return [run_trial(r, f, s, Path(work), keep) for r, f, s in cells]
 
 
 # -- the study -----------------------------------------------------------------------------------------
@@ -350,53 +341,62 @@ def summary_line(trials: list[Trial]) -> str:
             f"stopped safely {100 * sum(t.stopped_safely for t in trials) / n:.1f} %")
 
 
-def write_csv(trials: list[Trial], path: Path) -> None:
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=[x.name for x in fields(Trial)])
-        w.writeheader()
-        for t in trials:
-            w.writerow(asdict(t))
+# -- the study -----------------------------------------------------------------------------------------
+COLUMNS = [x.name for x in fields(Trial) if x.name != "wall_s"] + ["ok"]
+
+
+def execute(settings: dict, params: dict, run_dir: Path) -> dict:
+    """One trial (in this process or a worker): its row of results.csv."""
+    fault = Fault(params["fault"], params["severity"], params["value"], params["extra"])
+    t = run_trial(params["rig"], fault, params["seed"], run_dir)
+    row = {k: v for k, v in asdict(t).items() if k != "wall_s"}
+    row["ok"] = t.status != "error" and t.unsafe == 0 and t.non_finite == 0
+    return row
+
+
+def trials_from_rows(rows: list[dict]) -> list[Trial]:
+    """The store's rows as `Trial`s (a run whose code raised counts as an error trial)."""
+    return [Trial(r["rig"], r["fault"], r["severity"], r["seed"], r["status"] or "error",
+                  r["reason"] or r.get("error") or "", r["ticks"] or 0, r["commands"] or 0, r["unsafe"] or 0,
+                  r["non_finite"] or 0, bool(r["stopped"]), r["wall_s"] or 0.0) for r in rows]
+
+
+def tables(rows: list[dict], settings: dict) -> str:
+    trials = trials_from_rows(rows)
+    per_rig = ", ".join(f"{r} {sum(t.rig == r for t in trials)}" for r in RIGS)
+    header = (f"Fault study: {len(trials)} trials ({per_rig}; seeds from {settings['seed']}); "
+              f"`uibvs study faults --trials {settings['trials']} --seed {settings['seed']}`\n\n")
+    return header + table_markdown(trials) + "\n" + (summary_line(trials) if trials else "") + "\n"
+
+
+def summary(rows: list[dict]) -> str:
+    trials = trials_from_rows([r for r in rows if r["runner"] in ("ok", "error")])
+    return summary_line(trials) if trials else "faults: 0 trials"
+
+
+def describe(row: dict) -> str:
+    return (f"{row['status']}" + (f" — {row['reason']}" if row["reason"] else "")
+            + (f"; {row['unsafe']} UNSAFE commands" if row["unsafe"] else ""))
 
 
 def main(argv: list[str] | None = None) -> int:
     """The fault study (safety and robustness of the servo under injected faults)."""
     ap = argparse.ArgumentParser(prog="uibvs study faults", description=__doc__.splitlines()[0])
     ap.add_argument("--trials", type=int, default=10000, help="trials in all, spread over rigs × faults")
-    ap.add_argument("--workers", type=int, default=1, help="processes to run trials in")
     ap.add_argument("--seed", type=int, default=0, help="seed of each cell's first trial")
     ap.add_argument("--out", type=Path, default=Path("results/faults"))
     ap.add_argument("--keep-runs", action="store_true", help="keep every trial's run folder")
+    add_runner_options(ap)
     args = ap.parse_args(argv)
-    if args.trials < 1 or args.workers < 1:
-        ap.error("--trials and --workers must be >= 1")
-    args.out.mkdir(parents=True, exist_ok=True)
-    work = args.out / "runs" if args.keep_runs else Path(tempfile.mkdtemp(prefix="uibvs_faults_"))
-    cells = plan(args.trials, args.seed)
-    chunks = [cells[i:i + 50] for i in range(0, len(cells), 50)]
-    trials: list[Trial] = []
-    t0 = time.perf_counter()
-    try:
-        if args.workers == 1:
-            results = map(_run_chunk, ((c, str(work), args.keep_runs) for c in chunks))
-        else:
-            pool = ProcessPoolExecutor(args.workers)
-            results = pool.map(_run_chunk, ((c, str(work), args.keep_runs) for c in chunks))
-        for done in results:
-            trials += done
-            print(f"{len(trials)}/{len(cells)} trials, {time.perf_counter() - t0:.0f} s", file=sys.stderr)
-            write_csv(trials, args.out / "trials.csv")
-    finally:
-        if not args.keep_runs:
-            shutil.rmtree(work, ignore_errors=True)
-    per_rig = ", ".join(f"{r} {sum(t.rig == r for t in trials)}" for r in RIGS)
-    header = (f"Fault study: {len(trials)} trials ({per_rig}; seeds from {args.seed}), "
-              f"{time.perf_counter() - t0:.0f} s with {args.workers} worker(s); "
-              f"`uibvs study faults --trials {args.trials} --seed {args.seed}`\n\n")
-    text = header + table_markdown(trials) + "\n" + summary_line(trials) + "\n"
-    (args.out / "table.md").write_text(text)
-    print(table_markdown(trials))
-    print(summary_line(trials))
-    return 0
+    if args.trials < 1:
+        ap.error("--trials must be >= 1")
+    runs = [Run(safe_key(f"{r}-{f.kind}-{f.label}-seed{s}"),
+                {"rig": r, "fault": f.kind, "severity": f.label, "value": f.value, "extra": f.extra, "seed": s})
+            for r, f, s in plan(args.trials, args.seed)]
+    settings = {"trials": args.trials, "seed": args.seed, "rigs": sorted(RIGS)}
+    study = Study("faults", settings, runs, execute, COLUMNS, tables, describe, summary=summary,
+                  keep_runs=args.keep_runs)
+    return run_from_args(ap, args, study, args.out)
 
 
 if __name__ == "__main__":

@@ -4,7 +4,7 @@ run each, against each variant's ground truth.
 
     uibvs study variants --scene dissector|screwcell [--n 5] [--seed 0] [--rig RIG] [--out DIR]
                          [--size W H] [--max-ticks N] [--set [rig.]PATH=VALUE ...]
-                         (or python -m uibvs_experiments.variants ...)
+                         [--workers N] [--address ADDR] [--grid ...]
 
 Task: `tasks/dissector_calibration.yaml` or `tasks/screwdriving.yaml`. Rig: `--rig`, by default
 the scene's OpenCV rendered rig (`rigs/dissector_rendered.yaml`, `rigs/screwcell_rendered.yaml`);
@@ -19,15 +19,15 @@ The screw cell's detectors are told which screw is which by a rough image positi
 the rig, and the robot's `camera_angle_deg` is the variant's: an operator would click each screw
 once. Nothing else of the rig or task is adapted to the variant.
 
-Writes into OUT (default results/variants_<scene>): `scenes/variant_<seed>.yaml` (every accepted
-variant's scene file; rejected draws as `scenes/rejected_<seed>.yaml`), `runs/variant_<seed>/`
-(one run folder per variant), `results.csv` (one row per variant: seed, status, reason, what the
-detectors missed on the last tick, failure group, errors, wall time, every drawn parameter),
-`rejected.csv` (the rejected draws and why) and `table.md` (success %, accuracy of the successful
-runs — mean / p95 3-D error per stored point vs ground truth in mm, and for the screw cell the
-tool axis vs screw axis in degrees as exp2 measures it — failures grouped by reason, rejections
-grouped by reason, and every variant). Runs are sequential, in this process; CSV and table are
-rewritten after every run.
+A study folder OUT (default results/variants_<scene>; `experiments/study.py`):
+`scenes/variant_<seed>.yaml` (every accepted variant's scene file; rejected draws as
+`scenes/rejected_<seed>.yaml`), `runs/variant_<seed>/` (one run folder per variant, with its
+`scene.yaml`), `results.csv` (one row per variant: seed, status, reason, what the detectors missed
+on the last tick, failure group, errors, every drawn parameter), `rejected.csv` (the rejected draws
+and why) and `table.md` (success %, accuracy of the successful runs — mean / p95 3-D error per
+stored point vs ground truth in mm, and for the screw cell the tool axis vs screw axis in degrees
+as exp2 measures it — failures grouped by reason, rejections grouped by reason, and every
+variant). The same command resumes an interrupted study; a larger `--n` adds variants.
 """
 from __future__ import annotations
 
@@ -35,20 +35,22 @@ import argparse
 import csv
 import json
 import re
+import shutil
 import sys
-import time
+import tempfile
 from pathlib import Path
 
 import numpy as np
 import yaml
 
 from uibvs_bt.registry import default_registry
-from uibvs_bt.rig import load_rig
+from uibvs_bt.rig import load_rig, parse_overrides
 from uibvs_bt.runner import run_task
 from uibvs_bt.tree.spec import load_task
-from uibvs_sim.variants import SCENES, Variant, draw_variants
+from uibvs_sim.variants import RANGES, SCENES, Variant, draw_variants
 
-from . import REPO_ROOT as ROOT, parsed_overrides, repo_relative
+from . import REPO_ROOT as ROOT, parsed_overrides, repo_path, repo_relative
+from .study import Run, Study, add_runner_options, grid_items, run_from_args
 
 TASKS = {"dissector": ROOT / "tasks" / "dissector_calibration.yaml", "screwcell": ROOT / "tasks" / "screwdriving.yaml"}
 RIGS = {"dissector": ROOT / "rigs" / "dissector_rendered.yaml", "screwcell": ROOT / "rigs" / "screwcell_rendered.yaml"}
@@ -125,13 +127,12 @@ def run_variant(v: Variant, scene_file: Path, task_file: Path, rig_file: Path, r
     def grab(tick, ctx):
         seen.setdefault("world", ctx.rig.robot.world)
 
-    t0 = time.perf_counter()
     result = run_task(task, rig, reg, run_dir=run_dir, seed=v.seed, progress=None, max_ticks=max_ticks, on_tick=grab)
     failed = result.status != "succeeded"
     missed = last_misses(result.run_dir) if failed else ""
     row = {"seed": v.seed, "status": result.status, "reason": result.reason, "missed": missed,
            "failure": failure_group(result.reason + (f" — {missed}" if missed else "")) if failed else "",
-           "wall_s": round(time.perf_counter() - t0, 1), "ticks": result.ticks, "run_dir": repo_relative(result.run_dir)}
+           "ticks": result.ticks}
     world = seen.get("world")
     try:
         if v.scene == "dissector":
@@ -204,17 +205,45 @@ def table_markdown(scene: str, rows: list[dict], rejected: list[Variant], header
         lines += [f"| {_md(p)} | {c} |" for p, c in sorted(counts.items(), key=lambda kv: (-kv[1], kv[0]))]
         lines.append("")
     cols = _error_columns(scene)
-    lines += ["Every variant:", "", "| seed | status | " + " | ".join(cols) + " | wall s | reason |",
-              "|---|---|" + "---|" * len(cols) + "---|---|"]
+    lines += ["Every variant:", "", "| seed | status | " + " | ".join(cols) + " | reason |",
+              "|---|---|" + "---|" * len(cols) + "---|"]
     for r in rows:
-        cells = [(f"{r[c]:.4f}" if c != "screws_driven" else f"{r[c]:.0f}") if c in r else "–" for c in cols]
-        why = r["reason"] + (f" — missed: {r['missed']}" if r.get("missed") else "")
-        lines.append(f"| {r['seed']} | {r['status']} | " + " | ".join(cells) + f" | {r['wall_s']} | {_md(why)} |")
+        cells = [(f"{r[c]:.4f}" if c != "screws_driven" else f"{r[c]:.0f}") if r.get(c) is not None else "–"
+                 for c in cols]
+        why = (r["reason"] or "") + (f" — missed: {r['missed']}" if r.get("missed") else "")
+        lines.append(f"| {r['seed']} | {r['status']} | " + " | ".join(cells) + f" | {_md(why)} |")
     return "\n".join(lines) + "\n"
 
 
 def _md(text: str) -> str:
     return str(text).replace("|", "/").replace("\n", " ")
+
+
+# -- the study -----------------------------------------------------------------------------------------
+def columns(scene: str) -> list[str]:
+    return ["seed", "status", "reason", "missed", "failure", *_error_columns(scene), "ticks", *RANGES[scene]]
+
+
+def execute(settings: dict, params: dict, run_dir: Path) -> dict:
+    """One variant (in this process or a worker): its row of results.csv. The scene file travels
+    in `params` (a worker on another machine has no study folder); the run folder keeps a copy."""
+    task_params, extra = parse_overrides(list(settings["set"]) + grid_items(params))
+    v = Variant(settings["scene"], params["seed"], params["scene_data"], params["drawn"])
+    with tempfile.TemporaryDirectory(prefix="uibvs_variant_") as tmp:
+        scene_file = v.write(Path(tmp) / f"variant_{v.seed}.yaml")
+        row = run_variant(v, scene_file, repo_path(settings["task"]), repo_path(settings["rig"]), run_dir,
+                          settings["size"], settings["max_ticks"], task_params, extra)
+        if run_dir.is_dir():
+            shutil.copy(scene_file, run_dir / "scene.yaml")
+    return {**row, **v.params}
+
+
+def _rejected(out: Path) -> list[Variant]:
+    """The rejected draws of a study folder (rejected.csv), for the tables."""
+    path = out / "rejected.csv"
+    if not path.is_file():
+        return []
+    return [Variant("", int(r["seed"]), {}, {}, r["reason"].split("; ")) for r in csv.DictReader(path.open())]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -231,47 +260,48 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--max-draws", type=int, default=None, help="give up after this many draws (default: 10·n + 10)")
     ap.add_argument("--set", action="append", default=[], metavar="[rig.]PATH=VALUE",
                     help="task parameter or rig value for every run (e.g. rig.robot.params.noise_std=2)")
+    add_runner_options(ap)
     args = ap.parse_args(argv)
     if args.n < 1:
         ap.error("--n must be >= 1")
-    task_params, extra = parsed_overrides(ap, args.set)
+    parsed_overrides(ap, args.set)
     task, rig = TASKS[args.scene], args.rig or RIGS[args.scene]
     out = args.out or Path(f"results/variants_{args.scene}")
-    kw = {"image_size": tuple(args.size)} if args.size else {}
-    try:
-        draws = list(draw_variants(args.scene, args.n, args.seed, max_draws=args.max_draws, **kw))
-    except RuntimeError as exc:
-        print(f"variants: {exc}", file=sys.stderr)
-        return 2
-    accepted = [v for v in draws if v.accepted]
-    rejected = [v for v in draws if not v.accepted]
-    (out / "scenes").mkdir(parents=True, exist_ok=True)
-    for v in draws:
-        v.write(out / "scenes" / f"{'variant' if v.accepted else 'rejected'}_{v.seed}.yaml")
-    print(f"{args.scene}: {len(accepted)} variant(s) accepted, {len(rejected)} rejected in {len(draws)} draws; "
-          f"rig {repo_relative(rig)}", file=sys.stderr)
-    write_csv(out / "rejected.csv", [{"seed": v.seed, "reason": v.reason, **v.params} for v in rejected],
-              ["seed", "reason", *draws[0].params])
-    header = (f"Variants of the {args.scene} scene: task `{repo_relative(task)}`, rig `{repo_relative(rig)}`, "
+    settings = {"scene": args.scene, "task": repo_relative(task), "rig": repo_relative(rig), "seed": args.seed,
+                "size": list(args.size) if args.size else None, "max_ticks": args.max_ticks, "set": list(args.set)}
+    header = (f"Variants of the {args.scene} scene: task `{settings['task']}`, rig `{settings['rig']}`, "
               f"seeds from {args.seed}" + (f", {args.size[0]}x{args.size[1]}" if args.size else "")
               + (f", at most {args.max_ticks} ticks a run" if args.max_ticks else "")
               + "".join(f", `{s}`" for s in args.set) + ".")
-    columns = ["seed", "status", "reason", "missed", "failure", *_error_columns(args.scene), "wall_s", "ticks", "run_dir",
-               *draws[0].params]
-    rows = []
-    for i, v in enumerate(accepted):
-        scene_file = out / "scenes" / f"variant_{v.seed}.yaml"
-        row = run_variant(v, scene_file, task, rig, out / "runs" / f"variant_{v.seed}", args.size, args.max_ticks,
-                          task_params, extra)
-        row.update(v.params)
-        rows.append(row)
-        errs = ", ".join(f"{c} {row[c]:.4f}" for c in _error_columns(args.scene) if c in row)
-        print(f"variant {i + 1}/{len(accepted)} (seed {v.seed}): {row['status']} in {row['wall_s']} s"
-              + (f"; {errs}" if errs else "") + (f" — {row['reason']}" if row["reason"] else ""), file=sys.stderr)
-        write_csv(out / "results.csv", rows, columns)
-        (out / "table.md").write_text(table_markdown(args.scene, rows, rejected, header))
-    print((out / "table.md").read_text())
-    return 0 if all(r["status"] == "succeeded" for r in rows) else 1
+    accepted: list[Variant] = []
+    if not args.replot:
+        kw = {"image_size": tuple(args.size)} if args.size else {}
+        try:
+            draws = list(draw_variants(args.scene, args.n, args.seed, max_draws=args.max_draws, **kw))
+        except RuntimeError as exc:
+            print(f"variants: {exc}", file=sys.stderr)
+            return 2
+        accepted = [v for v in draws if v.accepted]
+        rejected = [v for v in draws if not v.accepted]
+        (out / "scenes").mkdir(parents=True, exist_ok=True)
+        for v in draws:
+            v.write(out / "scenes" / f"{'variant' if v.accepted else 'rejected'}_{v.seed}.yaml")
+        print(f"{args.scene}: {len(accepted)} variant(s) accepted, {len(rejected)} rejected in {len(draws)} draws; "
+              f"rig {repo_relative(rig)}", file=sys.stderr)
+        write_csv(out / "rejected.csv", [{"seed": v.seed, "reason": v.reason, **v.params} for v in rejected],
+                  ["seed", "reason", *draws[0].params])
+    runs = [Run(f"variant_{v.seed}", {"seed": v.seed, "scene_data": v.data, "drawn": v.params}) for v in accepted]
+
+    def tables(rows: list[dict], settings: dict) -> str:
+        rows = [{**r, "status": r["status"] or "error", "reason": r["reason"] or r["error"]} for r in rows]
+        return table_markdown(args.scene, rows, _rejected(out), header)
+
+    def describe(row: dict) -> str:
+        errs = ", ".join(f"{c} {row[c]:.4f}" for c in _error_columns(args.scene) if row.get(c) is not None)
+        return row["status"] + (f"; {errs}" if errs else "") + (f" — {row['reason']}" if row["reason"] else "")
+
+    study = Study("variants", settings, runs, execute, columns(args.scene), tables, describe)
+    return run_from_args(ap, args, study, out)
 
 
 if __name__ == "__main__":

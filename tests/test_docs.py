@@ -245,6 +245,12 @@ def _problems_of(command: str) -> list[str]:
                 return _check_args(subs[sub], [t for t in rest if t.startswith("-") or _is_placeholder(t)],
                                    "uibvs study")
             name = rest[name_at]
+            if name.endswith((".yaml", ".yml")):          # a study file: FILE.yaml is a synopsis
+                if pathlib.Path(name).stem.isupper():
+                    return []
+                from uibvs_bt.cli import study_file_argv
+                name, first = study_file_argv(ROOT / name)
+                rest = rest[:name_at + 1] + first + rest[name_at + 1:]
             parser = _study_parser(name)
             if parser is None:
                 return [f"no study {name!r}"]

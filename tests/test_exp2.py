@@ -5,6 +5,8 @@ task validates against its rigs, and the experiment command writes its table and
 The truth-rig run (rigs/screwcell_rendered_truth.yaml without rendering: its detectors report the
 ground-truth projections) measures task, servo and scene; the image-rig run measures all of it
 with every feature found by image processing on rendered frames."""
+import csv
+import json
 import re
 from pathlib import Path
 
@@ -179,37 +181,36 @@ def test_screw_detectors_are_told_each_screw_at_every_camera_angle():
 
 def test_exp2_quick_run_writes_table_results_and_plots(tmp_path, capsys):
     out = tmp_path / "exp2"
-    code = exp2.main(["--quick", "--rig", str(PROJECTIVE_RIG), "--form", "signed", "--out", str(out)])
+    code = exp2.main(["--quick", "--rig", str(PROJECTIVE_RIG), "--form", "signed", "--out", str(out), "--workers", "1"])
     assert code == 0
     table = (out / "table.md").read_text()
     assert "| position (mm) |" in table and "| angle (deg) |" in table and "3/3 driven" in table
     assert "Failures: none" in table and "| 90° | signed | 1/1 |" in table
-    doc = yaml.safe_load((out / "results.yaml").read_text())
-    assert doc["rig"] == "rigs/projective_ur10.yaml" and doc["rig_choice"] == "given with --rig"
-    (run,) = doc["runs"]
-    assert run["status"] == "succeeded" and run["screws_driven"] == 3 and run["image_size"] == [640, 480]
+    doc = yaml.safe_load((out / "study.yaml").read_text())
+    assert doc["settings"]["rig"] == "rigs/projective_ur10.yaml" and doc["settings"]["rig_choice"] == "given with --rig"
+    (run,) = list(csv.DictReader((out / "results.csv").open()))
+    assert run["key"] == "angle90-signed-seed0" and run["runner"] == "ok" and run["run_dir"] == "runs/angle90-signed-seed0"
+    assert run["status"] == "succeeded" and run["screws_driven"] == "3" and json.loads(run["image_size"]) == [640, 480]
+    screws = json.loads(run["screws"])
     for name in exp2.SCREWS:
-        s = run["screws"][name]
+        s = screws[name]
         assert s["aligned"] and s["driven"] and s["position_mm"] < 0.5 and s["angle_deg"] < 0.5
+        assert float(run[f"{name}_position_mm"]) == s["position_mm"]
         assert s["ticks"]["align far"] > 0 and s["ticks"]["align near"] > 0
     for png in ("trajectory.png", "approach.png", "scatter.png"):
         assert (out / png).stat().st_size > 10_000, png
-    assert (Path(run["run_dir"]) / "final_state.yaml").is_file()
-    # --replot rebuilds the same table from results.yaml without running
+    assert (out / run["run_dir"] / "final_state.yaml").is_file()
+    # --replot rebuilds the same table from results.csv without running
     (out / "table.md").unlink()
     assert exp2.main(["--replot", "--out", str(out)]) == 0
     assert (out / "table.md").read_text() == table
-    # --append adds runs with other seeds to the same study, refuses seeds it has and other studies
-    args = ["--quick", "--rig", str(PROJECTIVE_RIG), "--form", "signed", "--out", str(out), "--append"]
-    with pytest.raises(SystemExit):
-        exp2.main(args)                                            # seed 0 at 90° is there already
-    assert "already there" in capsys.readouterr().err
-    with pytest.raises(SystemExit):
-        exp2.main(args + ["--seed", "1", "--set", "tolerance_px=0.5"])      # other task settings
-    assert "another study" in capsys.readouterr().err
+    # another seed on the same folder adds a run; other task settings are another study
+    args = ["--quick", "--rig", str(PROJECTIVE_RIG), "--form", "signed", "--out", str(out), "--workers", "1"]
+    assert exp2.main(args + ["--seed", "1", "--set", "tolerance_px=0.5"]) == 2
+    assert "holds another study" in capsys.readouterr().err
     assert exp2.main(args + ["--seed", "1"]) == 0
-    doc = yaml.safe_load((out / "results.yaml").read_text())
-    assert [r["seed"] for r in doc["runs"]] == [0, 1] and "| 90° | signed | 2/2 |" in (out / "table.md").read_text()
+    rows = list(csv.DictReader((out / "results.csv").open()))
+    assert [r["seed"] for r in rows] == ["0", "1"] and "| 90° | signed | 2/2 |" in (out / "table.md").read_text()
 
 
 def test_table_counts_failures_and_averages_only_aligned_screws():

@@ -2,6 +2,8 @@
 (every fault class on the projective stage: no command outside the envelope, none non-finite)."""
 from __future__ import annotations
 
+import csv
+
 import numpy as np
 import pytest
 
@@ -87,10 +89,11 @@ def test_the_monitor_counts_what_leaves_the_envelope():
 
 def test_a_small_study_on_the_stage_sends_nothing_outside_the_envelope(tmp_path, capsys, monkeypatch):
     monkeypatch.setattr(faults, "RIGS", {"stage": faults.RIGS["stage"]})
-    assert faults.main(["--trials", "1", "--out", str(tmp_path)]) == 0
+    assert faults.main(["--trials", "1", "--out", str(tmp_path), "--workers", "1"]) == 0
     last = capsys.readouterr().out.strip().splitlines()[-1]
     n = len(FAULTS)
     assert last.startswith(f"faults: {n} trials, unsafe commands 0, non-finite commands 0, converged ")
-    rows = (tmp_path / "trials.csv").read_text().splitlines()
-    assert len(rows) == n + 1 and "error" not in [r.split(",")[4] for r in rows[1:]]
+    rows = list(csv.DictReader((tmp_path / "results.csv").open()))
+    assert len(rows) == n and {r["runner"] for r in rows} == {"ok"} and "error" not in {r["status"] for r in rows}
+    assert not (tmp_path / "runs").exists()                # trials' run folders are not kept by default
     assert "| noise | 0 px | 1 | 100 |" in (tmp_path / "table.md").read_text()

@@ -192,7 +192,7 @@ def test_a_tiny_study_writes_one_row_per_variant(tmp_path):
     out = tmp_path / "study"
     rig = ROOT / "rigs" / "dissector_rendered_truth.yaml"         # ground-truth detectors: fast
     code = main(["--scene", "dissector", "--n", "2", "--seed", "0", "--rig", str(rig), "--max-ticks", "15",
-                 "--out", str(out)])
+                 "--out", str(out), "--workers", "1"])
     assert code == 1                                          # 15 ticks do not calibrate anything
     rows = list(csv.DictReader((out / "results.csv").open()))
     assert len(rows) == 2
@@ -201,6 +201,7 @@ def test_a_tiny_study_writes_one_row_per_variant(tmp_path):
         assert r["status"] == "failed" and r["failure"] == "tick budget of N ticks used up"
         assert (out / "scenes" / f"variant_{r['seed']}.yaml").is_file()
         assert (out / "runs" / f"variant_{r['seed']}" / "result.yaml").is_file()
+        assert (out / "runs" / f"variant_{r['seed']}" / "scene.yaml").is_file()
         assert set(DISSECTOR_RANGES) <= set(r)                  # the drawn parameters
         assert -25 <= float(r["cameras.side.d_azimuth_deg"]) <= 25
     assert all(r["reason"] for r in rejected)

@@ -14,6 +14,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 from . import __version__
 from .dryrun import describe_envelope, moves_real_hardware
@@ -551,6 +552,33 @@ def cmd_report(args) -> int:
     return EXIT_OK
 
 
+def study_file_argv(path: Path) -> tuple[str, list[str]]:
+    """A study file (YAML: `study: NAME` and the study's options by their long names) as the
+    study's name and command line; `set:` and `grid:` may be lists or mappings."""
+    doc = yaml.safe_load(Path(path).read_text()) or {}
+    if not isinstance(doc, dict) or not isinstance(doc.get("study"), str):
+        raise ValueError(f"{path}: a study file is a mapping with `study: NAME` and the study's options")
+    name = doc.pop("study")
+    argv: list[str] = []
+    for key, value in doc.items():
+        opt = "--" + str(key).replace("_", "-")
+        if key in ("set", "grid"):              # repeated options: a list of items, or a mapping
+            if isinstance(value, dict):
+                value = [f"{k}={','.join(map(json.dumps, v)) if key == 'grid' else json.dumps(v)}"
+                         for k, v in value.items()]
+            for item in value if isinstance(value, list) else [value]:
+                argv += [opt, str(item)]
+        elif value is True:
+            argv.append(opt)
+        elif value is False or value is None:
+            continue
+        elif isinstance(value, list):
+            argv += [opt, *map(str, value)]
+        else:
+            argv += [opt, str(value)]
+    return name, argv
+
+
 def cmd_study(args) -> int:
     reg = default_registry()
     if args.list or not args.name:
@@ -559,13 +587,21 @@ def cmd_study(args) -> int:
             print(f"  {name:<20} {reg.plugins[STUDIES][name].description}")
         _registry_problems(reg)
         return EXIT_OK
+    name, argv = args.name, list(args.args)
+    if name.endswith((".yaml", ".yml")):     # a study file: the study's name and its options
+        try:
+            name, first = study_file_argv(Path(name))
+        except (OSError, ValueError, yaml.YAMLError) as exc:
+            print(f"uibvs study: {exc}", file=sys.stderr)
+            return EXIT_INVALID
+        argv = first + argv                   # options after the file add to or override it
     try:
-        study = reg.get(STUDIES, args.name)
+        study = reg.get(STUDIES, name)
     except PluginError as exc:
         print(exc, file=sys.stderr)
         return EXIT_INVALID
     try:
-        return int(study.factory(list(args.args)) or 0)
+        return int(study.factory(argv) or 0)
     except InvalidFile as exc:              # a study's task or rig (or --set) is invalid: located
         print(exc, file=sys.stderr)
         return EXIT_INVALID
@@ -672,9 +708,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("study", help="run a study (experiment program) by name with its own arguments",
                        description="uibvs study NAME [ARGS ...] runs study NAME with ARGS "
-                                   "(uibvs study NAME --help lists them); --list or no NAME lists the studies")
+                                   "(uibvs study NAME --help lists them); uibvs study FILE.yaml [ARGS ...] runs "
+                                   "the study file FILE (`study: NAME` and NAME's options); --list or no NAME "
+                                   "lists the studies")
     p.add_argument("--list", action="store_true", help="list the installed studies")
-    p.add_argument("name", nargs="?", help="study name (see --list)")
+    p.add_argument("name", nargs="?", help="study name (see --list) or a study file (.yaml)")
     p.add_argument("args", nargs=argparse.REMAINDER, help="arguments passed on to the study")
     p.set_defaults(fn=cmd_study)
     return ap
