@@ -7,6 +7,7 @@ import argparse
 import json
 import os
 import sys
+import time
 from pathlib import Path
 
 from uibvs_experiments.study import Run, Study, add_runner_options, run_from_args
@@ -23,6 +24,8 @@ def execute(settings: dict, params: dict, run_dir: Path) -> dict:
         os._exit(3)                                 # the worker process dies
     if behaviour == "interrupt":
         raise KeyboardInterrupt
+    if behaviour == "slow":
+        time.sleep(2.0)
     if behaviour == "raise":
         raise ValueError("a bug in the study")
     run_dir.mkdir(parents=True, exist_ok=True)
@@ -41,7 +44,7 @@ def tables(rows: list[dict], settings: dict) -> str:
 
 
 def make(calls: Path, seeds, behaviour: dict | None = None, name: str = "double") -> Study:
-    """The study of `seeds`; `behaviour` (seed → die, die_once, interrupt, raise, fail) is how the
+    """The study of `seeds`; `behaviour` (seed → die, die_once, interrupt, slow, raise, fail) is how the
     runs misbehave this time: kept beside the call markers, not in the settings (a resume with
     other behaviour is the same study)."""
     calls.mkdir(parents=True, exist_ok=True)

@@ -7,8 +7,10 @@ import io
 import json
 import math
 import os
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -143,6 +145,18 @@ def test_a_run_on_another_node_sends_its_run_folder_back_packed(tmp_path):
     assert packed is None and row.get("run_dir") is None   # runs not kept: nothing sent
 
 
+def test_the_live_bar_counts_runs_and_prints_failures_above_it():
+    stream = io.StringIO()
+    p = Progress(total=3, done=0, live=True, stream=stream)
+    p.update("seed000: succeeded", failed=False, lost=False)
+    p.update("seed001: failed — goal not seen by side", failed=True, lost=False)
+    p.update("seed002: succeeded", failed=False, lost=False)
+    p.close()
+    text = stream.getvalue()
+    assert "seed001: failed — goal not seen by side" in text and "seed000" not in text
+    assert "3/3" in text and "1 failed" in text
+
+
 # -- on Ray ------------------------------------------------------------------------------------------------
 ray = pytest.importorskip("ray", reason="the `cluster` extra (Ray) is not installed")
 
@@ -197,3 +211,30 @@ def test_a_dead_worker_is_retried_then_stored_as_infrastructure_and_run_again_on
     assert res.returncode == 0, res.stderr[-3000:]
     assert calls(c) == ["0-0", "1-0", "1-1", "2-0", "2-1", "2-2"]
     assert "| 2 | succeeded | 0.2 |" in (out / "table.md").read_text()
+
+
+def test_ctrl_c_on_a_ray_study_keeps_what_finished_and_the_same_command_resumes(tmp_path):
+    c, out = tmp_path / "calls", tmp_path / "study"
+    args = ["--calls", str(c), "--seeds", "8", "--out", str(out), "--workers", "2"]
+    e = {**os.environ, "PYTHONPATH": os.pathsep.join([str(TESTS), os.environ.get("PYTHONPATH", "")])}
+    proc = subprocess.Popen([sys.executable, str(TESTS / "study_doubles.py"), *args, "--behaviour",
+                             *(f"{i}=slow" for i in range(8))], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, env=e, cwd=ROOT)
+    try:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and (not (out / "results.csv").is_file() or len(rows(out)) < 2):
+            time.sleep(0.2)
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=120)
+    finally:
+        proc.kill()
+    assert proc.returncode == 130, err[-3000:]
+    assert "interrupted" in err and "the same command runs the rest" in err
+    done = {r["key"] for r in rows(out)}
+    assert 2 <= len(done) < 8
+    res = _doubles(*args)                              # resume: only what has no row runs
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert {r["key"] for r in rows(out)} == {f"seed{i:03d}" for i in range(8)}
+    for key in done:                                    # a finished run was not run again
+        seed = int(key[4:])
+        assert not (c / f"{seed}-1").exists(), key
