@@ -43,7 +43,8 @@ from typing import Callable, Iterator
 
 import yaml
 
-RUNNER_COLUMNS = ["key", "runner", "error", "attempts", "wall_s", "cpu_s", "run_dir"]
+RUNNER_COLUMNS = ["key", "runner", "error", "attempts", "wall_s", "cpu_s", "code", "run_dir"]
+# code: the version of the project that ran it (`code_version`), so a store that mixes versions shows it.
 # runner: "ok" the run ran to its end (whatever the task's outcome); "error" the study's own code
 # raised (a bug: `error` has the exception); "infrastructure" its worker died or its node was lost
 # `attempts` times — not a result, so a resume runs it again.
@@ -193,6 +194,28 @@ class Store:
 
 
 # -- executing one run (in this process or in a worker) -------------------------------------------------
+_CODE: list[str] = []
+
+
+def code_version() -> str:
+    """This process's project version: the clone's commit (`+dirty` with uncommitted changes to
+    tracked files), or the package version when it is not a git clone. Asked once per process."""
+    if not _CODE:
+        import subprocess
+        from . import REPO_ROOT
+        from uibvs_bt import __version__
+        try:
+            head = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], cwd=REPO_ROOT, capture_output=True,
+                                  text=True, timeout=10)
+            dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=REPO_ROOT,
+                                   capture_output=True, text=True, timeout=10)
+            ok = head.returncode == 0 and head.stdout.strip()
+            _CODE.append(head.stdout.strip() + ("+dirty" if dirty.stdout.strip() else "") if ok else __version__)
+        except (OSError, subprocess.SubprocessError):
+            _CODE.append(__version__)
+    return _CODE[0]
+
+
 def _one_thread() -> None:
     import cv2
     cv2.setNumThreads(1)
@@ -222,7 +245,7 @@ def execute_run(execute, settings: dict, run: Run, out: str, keep: bool, driver_
         tb = traceback.format_exception_only(type(exc), exc)[-1].strip()
         row.update(runner="error", error=tb[:300])
     row.update(key=run.key, attempts=1, wall_s=round(time.perf_counter() - t0, 3),
-               cpu_s=round(time.process_time() - c0, 3))
+               cpu_s=round(time.process_time() - c0, 3), code=code_version())
     packed = None
     if keep and run_dir.is_dir():
         row["run_dir"] = f"runs/{run.key}"
@@ -472,6 +495,10 @@ def run_study(study: Study, out: Path, workers: int | None = None, address: str 
     store = Store(out / "results.csv", columns)
     rows = store.load()
     todo = [] if replot else [r for r in study.runs if rows.get(r.key, {}).get("runner") not in FINAL]
+    older = sorted({r["code"] for r in rows.values() if r.get("code") and r["code"] != code_version()})
+    if todo and older:
+        log(f"{study.name}: note — {out / 'results.csv'} has runs made by other code ({', '.join(older)}; "
+            f"this is {code_version()}): the tables mix them")
     if replot:
         log(f"{study.name}: {len(rows)} run(s) in {out / 'results.csv'}; tables and plots made again")
     if workers is None:
