@@ -59,10 +59,44 @@ def main(argv=None) -> int:
     ap.add_argument("--seeds", type=int, default=4)
     ap.add_argument("--behaviour", nargs="*", default=[], metavar="SEED=WHAT")
     ap.add_argument("--out", type=Path, required=True)
+    ap.add_argument("--local-cluster", type=int, default=0, metavar="NODES",
+                    help="run on a Ray cluster of this many 1-CPU nodes on this machine (ray.cluster_utils)")
+    ap.add_argument("--lose-node-after", type=int, default=None, metavar="ROWS",
+                    help="with --local-cluster: remove the last node once results.csv has this many rows")
     add_runner_options(ap)
     args = ap.parse_args(argv)
     behaviour = dict(item.split("=") for item in args.behaviour)
-    return run_from_args(ap, args, make(args.calls, range(args.seeds), behaviour), args.out)
+    study = make(args.calls, range(args.seeds), behaviour)
+    if not args.local_cluster:
+        return run_from_args(ap, args, study, args.out)
+    return _on_local_cluster(ap, args, study)
+
+
+def _on_local_cluster(ap, args, study) -> int:
+    """A cluster of separate Ray nodes (own raylets and node ids) on this machine: the head has
+    no CPU, so every run goes to a worker node and comes back packed, as from another machine."""
+    import threading
+    from ray.cluster_utils import Cluster
+    cluster = Cluster(initialize_head=True, head_node_args={"num_cpus": 0})
+    nodes = [cluster.add_node(num_cpus=1) for _ in range(args.local_cluster)]
+    cluster.wait_for_nodes()
+    args.address = cluster.address
+    stop = threading.Event()
+
+    def lose_node():
+        while not stop.wait(0.1):
+            path = args.out / "results.csv"
+            if path.is_file() and len(path.read_text().splitlines()) - 1 >= args.lose_node_after:
+                print("study_doubles: removing a node", file=sys.stderr, flush=True)
+                cluster.remove_node(nodes[-1], allow_graceful=False)
+                return
+    if args.lose_node_after is not None:
+        threading.Thread(target=lose_node, daemon=True).start()
+    try:
+        return run_from_args(ap, args, study, args.out)
+    finally:
+        stop.set()
+        cluster.shutdown()
 
 
 if __name__ == "__main__":

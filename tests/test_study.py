@@ -238,3 +238,18 @@ def test_ctrl_c_on_a_ray_study_keeps_what_finished_and_the_same_command_resumes(
     for key in done:                                    # a finished run was not run again
         seed = int(key[4:])
         assert not (c / f"{seed}-1").exists(), key
+
+
+def test_a_lost_node_s_run_is_retried_elsewhere_and_run_folders_come_back_from_other_nodes(tmp_path):
+    """A cluster of two 1-CPU Ray nodes on this machine (own raylets, a head without CPUs, so every
+    run is on a node that is not the driver's): one node is removed after two runs have finished."""
+    c, out = tmp_path / "calls", tmp_path / "study"
+    res = _doubles("--calls", str(c), "--seeds", "6", "--out", str(out), "--local-cluster", "2",
+                   "--lose-node-after", "2", "--behaviour", *(f"{i}=slow" for i in range(6)))
+    assert res.returncode == 0, res.stderr[-3000:]
+    assert "removing a node" in res.stderr and "attempt 1 lost" in res.stderr
+    got = rows(out)
+    assert sorted(r["key"] for r in got) == [f"seed{i:03d}" for i in range(6)]
+    assert {r["runner"] for r in got} == {"ok"} and any(r["attempts"] == "2" for r in got)
+    for r in got:                                       # packed on the worker's node, unpacked here
+        assert (out / r["run_dir"] / "result.yaml").read_text() == f"seed: {r['seed']}\n"
